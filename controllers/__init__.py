@@ -1,0 +1,16 @@
+"""Tracking controllers, one module per body family. Importing this package imports no simulator."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from lab.protocols import Controller
+from lab.registry import Registry
+
+CONTROLLERS: Registry[Any] = Registry("controller")
+CONTROLLERS.register_lazy("unicycle", "controllers.unicycle:UnicycleController")
+
+
+def make(cfg: Any) -> Controller:
+    """Build the controller of config section ``cfg``."""
+    return CONTROLLERS.get(cfg.type)(cfg)

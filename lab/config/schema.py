@@ -1,0 +1,221 @@
+"""The experiment schema (pydantic v2). Extra keys are forbidden; component sections are discriminated on
+``type``. Each component receives only its own section.
+
+Defaults are the values a user gets without writing them; ``navlab validate FILE`` prints the resolved tree.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNegFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+
+
+class Section(BaseModel):
+    """Base of every config section: unknown keys are errors, values are immutable once validated."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+# ---------------------------------------------------------------------------------------------- scenes
+
+
+class IndoorSceneConfig(Section):
+    """A procedurally generated apartment (``scenes.indoor``)."""
+
+    type: Literal["indoor"] = "indoor"
+    seed: int | None = Field(None, description="scene seed; null: a new apartment per episode")
+    rooms: int = Field(4, ge=2, le=8, description="number of rooms")
+    size: tuple[PositiveFloat, PositiveFloat] = Field((9.0, 7.0), description="apartment width, depth [m]")
+    furniture_per_room: int = Field(3, ge=0, le=8)
+    door_width: float = Field(1.0, ge=0.7, le=2.0, description="doorway width [m]")
+    wall_height: PositiveFloat = 2.5
+    resolution: float = Field(0.05, gt=0.01, le=0.2, description="occupancy grid cell [m]")
+
+
+class EmptySceneConfig(Section):
+    """A flat floor with no obstacles, for controller tests (``scenes.empty``)."""
+
+    type: Literal["empty"] = "empty"
+    seed: int | None = None
+    size: PositiveFloat = Field(20.0, description="side of the square floor [m]")
+    resolution: float = Field(0.05, gt=0.01, le=0.5)
+
+
+SceneConfig = Annotated[IndoorSceneConfig | EmptySceneConfig, Field(discriminator="type")]
+
+# ---------------------------------------------------------------------------------------------- robots
+
+
+class LimitsConfig(Section):
+    """Kinematic limits, heading frame (forward, lateral, vertical) and yaw."""
+
+    v_max: tuple[PositiveFloat, PositiveFloat, PositiveFloat]
+    a_max: tuple[PositiveFloat, PositiveFloat, PositiveFloat]
+    yaw_rate_max: PositiveFloat
+    yaw_acc_max: PositiveFloat
+
+
+class CameraConfig(Section):
+    """One camera of a rig; angles in degrees here for readability, radians in the code."""
+
+    azimuth_deg: float = Field(0.0, ge=-360, le=360, description="0 forward, CCW positive")
+    height: float = Field(0.5, gt=0, le=5.0, description="mount height [m]")
+    pitch_deg: float = Field(0.0, ge=-89, le=89)
+    hfov_deg: float = Field(90.0, gt=10, lt=170)
+    width: int = Field(128, ge=8, le=2048)
+    height_px: int = Field(128, ge=8, le=2048)
+
+
+class WheeledRobotConfig(Section):
+    """A differential-drive base on PyBullet physics (``robots.wheeled``)."""
+
+    type: Literal["wheeled"] = "wheeled"
+    mass: PositiveFloat = Field(6.0, description="chassis mass [kg]")
+    wheel_radius: float = Field(0.05, gt=0.01, le=0.3, description="[m]")
+    track_width: float = Field(0.30, gt=0.1, le=0.5, description="distance between the wheels [m]")
+    wheel_torque_max: PositiveFloat = Field(1.5, description="per-wheel motor torque limit [N m]")
+    wheel_speed_max: PositiveFloat = Field(20.0, description="per-wheel speed limit [rad/s]")
+    limits: LimitsConfig | None = Field(None, description="null: the robot's declared limits")
+    cameras: list[CameraConfig] | None = Field(None, description="null: the default rig (1 front camera)")
+
+
+RobotConfig = Annotated[WheeledRobotConfig, Field(discriminator="type")]
+
+# ---------------------------------------------------------------------------------------------- controllers
+
+
+class UnicycleControllerConfig(Section):
+    """Kanayama-style tracking for differential-drive bodies (``controllers.unicycle``)."""
+
+    type: Literal["unicycle"] = "unicycle"
+    rate_hz: float = Field(50.0, gt=0, le=1000)
+    k_x: NonNegFloat = Field(3.0, description="along-track gain [1/s]")
+    k_y: NonNegFloat = Field(12.0, description="cross-track gain [1/m^2] (scaled by the reference speed)")
+    k_theta: NonNegFloat = Field(4.0, description="heading gain [1/s]")
+
+
+ControllerConfig = Annotated[UnicycleControllerConfig, Field(discriminator="type")]
+
+# ---------------------------------------------------------------------------------------------- policies
+
+
+class ExpertPolicyConfig(Section):
+    """Shortest path on the occupancy grid with clearance (``lab.policies.expert``)."""
+
+    type: Literal["expert"] = "expert"
+    spacing: PositiveFloat | None = Field(None, description="waypoint spacing [m]; null: the family's")
+    turn_in_place_deg: float = Field(60.0, gt=0, le=180, description="turn on the spot above this error")
+    stop_margin: NonNegFloat = Field(0.3, description="stop this far inside the success radius [m]")
+
+
+class ConstantVelocityPolicyConfig(Section):
+    """Keeps going straight ahead at a constant speed (``lab.policies.constant_velocity``)."""
+
+    type: Literal["constant_velocity"] = "constant_velocity"
+    spacing: PositiveFloat | None = Field(None, description="waypoint spacing [m]; null: the family's")
+    yaw_step_deg: float = Field(0.0, ge=-45, le=45, description="yaw change per waypoint")
+
+
+class RandomPolicyConfig(Section):
+    """Uniform random normalised waypoints times the family scale (``lab.policies.random``)."""
+
+    type: Literal["random"] = "random"
+    forward_only: bool = True
+
+
+PolicyConfig = Annotated[
+    ExpertPolicyConfig | ConstantVelocityPolicyConfig | RandomPolicyConfig, Field(discriminator="type")
+]
+
+# ---------------------------------------------------------------------------------------------- tasks
+
+
+class PointGoalTaskConfig(Section):
+    """Reach a point (``lab.tasks.point_goal``)."""
+
+    type: Literal["point_goal"] = "point_goal"
+    success_radius: PositiveFloat = 1.0
+    min_distance: NonNegFloat = Field(3.0, description="minimum geodesic start-goal distance [m]")
+    max_distance: PositiveFloat = Field(30.0, description="maximum geodesic start-goal distance [m]")
+    require_stop: bool = Field(True, description="success needs the policy's stop plan inside the radius")
+
+    @model_validator(mode="after")
+    def _distances(self) -> PointGoalTaskConfig:
+        if self.max_distance <= self.min_distance:
+            raise ValueError(f"max_distance must exceed min_distance ({self.min_distance})")
+        return self
+
+
+class ObjectGoalTaskConfig(Section):
+    """Go to a named object, e.g. "go to the red chair" (``lab.tasks.object_goal``)."""
+
+    type: Literal["object_goal"] = "object_goal"
+    target: str | None = Field(None, description='e.g. "red chair" or "chair"; null: a random object')
+    success_radius: PositiveFloat = Field(1.0, description="distance to the object's footprint [m]")
+    min_distance: NonNegFloat = Field(2.0, description="minimum geodesic start-goal distance [m]")
+    require_stop: bool = True
+
+
+TaskConfig = Annotated[PointGoalTaskConfig | ObjectGoalTaskConfig, Field(discriminator="type")]
+
+# ---------------------------------------------------------------------------------------------- loop
+
+
+class RunnerConfig(Section):
+    """Rates and termination of the closed loop."""
+
+    policy_hz: float = Field(2.0, gt=0, le=50, description="planning rate [Hz]")
+    control_hz: float | None = Field(None, gt=0, le=1000, description="null: the controller's rate")
+    max_time_s: PositiveFloat = Field(90.0, description="episode timeout [s]")
+    stuck_time_s: PositiveFloat = Field(10.0, description="window of the stuck test [s]")
+    stuck_distance: NonNegFloat = Field(0.15, description="moving less than this in the window is stuck [m]")
+    end_on_collision: bool = False
+
+
+class TimingConfig(Section):
+    """Time parameterisation of plans (``lab.timing``)."""
+
+    grid_points: int = Field(50, ge=10, le=1000, description="toppra grid size")
+    yaw_length: PositiveFloat = Field(0.3, description="metres of path per radian of yaw [m/rad]")
+    max_reach: PositiveFloat | None = Field(None, description="[m]; null: 4x the family's x scale")
+    sample_dt: float = Field(0.01, gt=0, le=0.1, description="reference sampling step [s]")
+
+
+class OutputConfig(Section):
+    """Where and what a run writes."""
+
+    dir: str = "runs"
+    plot: bool = True
+    video: bool = False
+    video_fps: float = Field(4.0, gt=0, le=60)
+    save_trajectories: bool = True
+
+
+class ExperimentConfig(Section):
+    """One experiment: a scene, a body, its controller, a policy and a task, run for ``episodes``."""
+
+    name: str = Field("experiment", min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
+    seed: int = Field(0, ge=0)
+    episodes: int = Field(1, ge=1, le=100000)
+    scene: SceneConfig = Field(default_factory=IndoorSceneConfig)
+    robot: RobotConfig = Field(default_factory=WheeledRobotConfig)
+    controller: ControllerConfig | None = Field(None, description="null: the robot's default controller")
+    policy: PolicyConfig = Field(default_factory=ExpertPolicyConfig)
+    task: TaskConfig = Field(default_factory=ObjectGoalTaskConfig)
+    runner: RunnerConfig = Field(default_factory=RunnerConfig)
+    timing: TimingConfig = Field(default_factory=TimingConfig)
+    output: OutputConfig = Field(default_factory=OutputConfig)
+
+    @model_validator(mode="after")
+    def _rates(self) -> ExperimentConfig:
+        control_hz = self.runner.control_hz or (self.controller.rate_hz if self.controller else 50.0)
+        if control_hz < self.runner.policy_hz:
+            raise ValueError(f"runner.control_hz ({control_hz}) must be >= runner.policy_hz")
+        if not math.isfinite(control_hz):
+            raise ValueError("runner.control_hz must be finite")
+        return self

@@ -1,0 +1,144 @@
+"""The component protocols: Scene, Embodiment, Controller, Policy, Task, and the Oracle an expert plans on.
+
+Like :mod:`lab.types`, this module depends on nothing of ours but the types, so scenes, robots and
+controllers may import it without depending on each other.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+from lab.types import (
+    Command,
+    Family,
+    Frame,
+    Limits,
+    Observation,
+    OccupancyGrid,
+    Pose,
+    ReferenceSample,
+    Rig,
+    RobotState,
+    SceneObject,
+    Waypoints,
+)
+
+
+@runtime_checkable
+class Scene(Protocol):
+    """A world built from a seed. Bodies are added to its PyBullet client ``client``."""
+
+    client: int  # PyBullet physics client id
+    seed: int
+    objects: tuple[SceneObject, ...]
+    occupancy: OccupancyGrid
+    rooms: tuple[Any, ...]  # room descriptions (name, bounds); empty for scenes without rooms
+
+    def render(self, rig: Rig, pose: Pose) -> tuple[Frame, ...]:
+        """One RGB-D frame per rig camera, seen from a body at ``pose``."""
+        ...
+
+    def clearance(self, xy: np.ndarray) -> np.ndarray:
+        """Distance [m] from points ``(..., 2)`` to the nearest obstacle footprint."""
+        ...
+
+    def is_free(self, xy: np.ndarray, radius: float) -> bool:
+        """True when a disc of ``radius`` [m] at ``xy`` touches no obstacle and lies inside the scene."""
+        ...
+
+    def in_collision(self, body_id: int) -> bool:
+        """True when body ``body_id`` touches anything but the floor."""
+        ...
+
+    def step_world(self, t: float) -> None:
+        """Advance scene-driven things (moving targets, traffic) to time ``t`` [s]; no-op for static scenes."""
+        ...
+
+    def close(self) -> None:
+        """Release the physics client."""
+        ...
+
+
+@runtime_checkable
+class Embodiment(Protocol):
+    """A body: its dynamics backend, its limits, and its cameras."""
+
+    family: Family
+    limits: Limits
+    rig: Rig
+    radius: float  # [m] radius of a disc covering the footprint (planning clearance)
+    body_id: int  # PyBullet id of the body (or its mirror) in the scene
+    default_controller: str  # registry key of the controller that drives it by default
+    physics_dt: float  # [s] internal integration step
+
+    def reset(self, pose: Pose) -> None:
+        """Place the body at rest at ``pose``."""
+        ...
+
+    def apply(self, command: Command) -> None:
+        """Hold ``command`` until the next call."""
+        ...
+
+    def advance(self, dt: float) -> None:
+        """Integrate the dynamics by ``dt`` [s] (in substeps of ``physics_dt``)."""
+        ...
+
+    def state(self) -> RobotState:
+        """The measured state now."""
+        ...
+
+
+@runtime_checkable
+class Controller(Protocol):
+    """A tracking controller: a timed reference sample in, a body command out, at ``rate_hz``."""
+
+    rate_hz: float
+
+    def reset(self) -> None: ...
+
+    def command(self, state: RobotState, reference: ReferenceSample) -> Command: ...
+
+
+@runtime_checkable
+class Oracle(Protocol):
+    """Privileged shortest-path knowledge of an episode's goal, for experts and metrics."""
+
+    def distance(self, xy: np.ndarray) -> float:
+        """Geodesic distance [m] from ``xy`` to the goal region (inf when unreachable)."""
+        ...
+
+    def path(self, xy: np.ndarray) -> np.ndarray:
+        """Shortest path ``(K, 2)`` [m] from ``xy`` into the goal region."""
+        ...
+
+
+@runtime_checkable
+class Policy(Protocol):
+    """Sees observations, returns 8 waypoints in the body frame. Stateful over an episode."""
+
+    def reset(self, instruction: str, rig: Rig, oracle: Oracle | None = None) -> None: ...
+
+    def act(self, observation: Observation) -> Waypoints: ...
+
+
+@runtime_checkable
+class Task(Protocol):
+    """Start, goal, instruction and success rule of an episode."""
+
+    instruction: str
+    start: Pose
+    success_radius: float  # [m]
+
+    def oracle(self) -> Oracle:
+        """Shortest-path oracle to this task's goal region."""
+        ...
+
+    def distance_to_goal(self, xy: np.ndarray) -> float:
+        """Geodesic distance [m] to the goal region."""
+        ...
+
+    def goal_points(self) -> np.ndarray:
+        """Points ``(K, 2)`` [m] marking the goal, for plots."""
+        ...

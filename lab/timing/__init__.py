@@ -1,0 +1,5 @@
+"""Time parameterisation of plans under a body's limits (toppra, with fallbacks that never raise)."""
+
+from lab.timing.reference import TimedReference
+
+__all__ = ["TimedReference"]

@@ -1,0 +1,106 @@
+"""The PyBullet world every scene builds on: a DIRECT client, gravity, a floor, and shared queries."""
+
+from __future__ import annotations
+
+import numpy as np
+import pybullet as p
+
+from lab.types import Frame, OccupancyGrid, Pose, Rig, SceneObject
+from scenes.rendering import RigRenderer
+
+GRAVITY = 9.81  # [m/s^2]
+
+
+def new_client(timestep: float = 1.0 / 240.0) -> int:
+    """A fresh headless PyBullet client with gravity and a fixed time step [s].
+
+    Each episode gets its own client so results do not depend on what ran before (seeded determinism and
+    resumable runs rely on that).
+    """
+    cid = p.connect(p.DIRECT)
+    p.resetSimulation(physicsClientId=cid)
+    p.setGravity(0, 0, -GRAVITY, physicsClientId=cid)
+    p.setTimeStep(timestep, physicsClientId=cid)
+    p.setPhysicsEngineParameter(deterministicOverlappingPairs=1, physicsClientId=cid)
+    return cid
+
+
+def add_floor(client: int, half_size: float, rgba: tuple[float, float, float, float]) -> int:
+    """A static box floor of ``2 * half_size`` [m] square whose top face is at z = 0; returns its body id."""
+    half = [half_size, half_size, 0.05]
+    col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client)
+    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=rgba, physicsClientId=client)
+    body = p.createMultiBody(0, col, vis, basePosition=[0, 0, -0.05], physicsClientId=client)
+    p.changeDynamics(body, -1, lateralFriction=0.9, physicsClientId=client)
+    return body
+
+
+class PyBulletScene:
+    """Shared behaviour of PyBullet scenes: rendering, clearance from the occupancy grid, contact tests.
+
+    Subclasses fill ``objects``, ``occupancy``, ``rooms`` and ``floor_id`` while building.
+    """
+
+    def __init__(self, seed: int, use_egl: bool = False) -> None:
+        self.seed = seed
+        self.client = new_client()
+        self.objects: tuple[SceneObject, ...] = ()
+        self.rooms: tuple = ()
+        self.floor_id = -1
+        self.occupancy: OccupancyGrid
+        self._clearance: np.ndarray | None = None
+        self._renderer = RigRenderer(self.client, use_egl)
+
+    # -- rendering
+    def render(self, rig: Rig, pose: Pose) -> tuple[Frame, ...]:
+        """One RGB-D frame per rig camera from a body at ``pose``."""
+        return self._renderer.render(rig, pose)
+
+    # -- occupancy queries
+    @property
+    def clearance_map(self) -> np.ndarray:
+        """Distance [m] from each cell centre to the nearest occupied cell (computed once)."""
+        if self._clearance is None:
+            from scipy.ndimage import distance_transform_edt
+
+            grid = self.occupancy
+            self._clearance = distance_transform_edt(~grid.occupied) * grid.resolution
+        return self._clearance
+
+    def clearance(self, xy: np.ndarray) -> np.ndarray:
+        """Distance [m] from points ``(..., 2)`` to the nearest obstacle (grid resolution)."""
+        cells = self.occupancy.to_cell(np.asarray(xy, dtype=float))
+        return self.clearance_map[cells[..., 0], cells[..., 1]]
+
+    def is_free(self, xy: np.ndarray, radius: float) -> bool:
+        """True when a disc of ``radius`` [m] at ``xy`` is clear of obstacles and inside the grid."""
+        xy = np.asarray(xy, dtype=float)
+        x0, x1, y0, y1 = self.occupancy.extent
+        if not (x0 + radius <= xy[0] <= x1 - radius and y0 + radius <= xy[1] <= y1 - radius):
+            return False
+        return bool(self.clearance(xy) > radius)
+
+    # -- contacts
+    def in_collision(self, body_id: int) -> bool:
+        """True when ``body_id`` touches any body other than the floor."""
+        for c in p.getContactPoints(bodyA=body_id, physicsClientId=self.client):
+            if c[2] != self.floor_id and c[2] != body_id:
+                return True
+        return False
+
+    def step_world(self, t: float) -> None:
+        """Static scenes have nothing to advance."""
+
+    def close(self) -> None:
+        """Disconnect the PyBullet client (idempotent)."""
+        if self.client >= 0:
+            try:
+                p.disconnect(physicsClientId=self.client)
+            finally:
+                self.client = -1
+
+    def __enter__(self) -> PyBulletScene:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
