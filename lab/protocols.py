@@ -109,6 +109,10 @@ class Oracle(Protocol):
         """Geodesic distance [m] from ``xy`` to the goal region (inf when unreachable)."""
         ...
 
+    def at_goal(self, xy: np.ndarray) -> bool:
+        """True where an expert should stop."""
+        ...
+
     def path(self, xy: np.ndarray) -> np.ndarray:
         """Shortest path ``(K, 2)`` [m] from ``xy`` into the goal region."""
         ...

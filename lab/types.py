@@ -311,6 +311,7 @@ class Outcome(str, Enum):
     CRASHED = "crashed"
     TIMING_FAILED = "timing_failed"
     POLICY_ERROR = "policy_error"
+    SETUP_FAILED = "setup_failed"  # the scene offers no valid episode (e.g. no such object)
 
 
 @dataclass(frozen=True)

@@ -7,12 +7,32 @@ Defaults are the values a user gets without writing them; ``navlab validate FILE
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, model_validator
 
 PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNegFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+
+
+def by_type(default: str) -> Discriminator:
+    """Discriminate a component union on ``type``; a section that omits ``type`` gets ``default``.
+
+    So ``--set task.target=chair`` on a file without a task section means the default task, not an error.
+    """
+
+    def tag(value: Any) -> str:
+        if isinstance(value, dict):
+            return value.get("type", default)
+        return getattr(value, "type", default)
+
+    return Discriminator(tag)
+
+
+def tagged(*members: type[BaseModel], default: str) -> Any:
+    """``Annotated[Union[...], by_type(default)]`` with each member tagged by its ``type`` literal."""
+    union = tuple(Annotated[m, Tag(m.model_fields["type"].default)] for m in members)
+    return Annotated[union[0] if len(union) == 1 else Union[union], by_type(default)]  # noqa: UP007
 
 
 class Section(BaseModel):
@@ -46,7 +66,7 @@ class EmptySceneConfig(Section):
     resolution: float = Field(0.05, gt=0.01, le=0.5)
 
 
-SceneConfig = Annotated[IndoorSceneConfig | EmptySceneConfig, Field(discriminator="type")]
+SceneConfig = tagged(IndoorSceneConfig, EmptySceneConfig, default="indoor")
 
 # ---------------------------------------------------------------------------------------------- robots
 
@@ -84,7 +104,7 @@ class WheeledRobotConfig(Section):
     cameras: list[CameraConfig] | None = Field(None, description="null: the default rig (1 front camera)")
 
 
-RobotConfig = Annotated[WheeledRobotConfig, Field(discriminator="type")]
+RobotConfig = tagged(WheeledRobotConfig, default="wheeled")
 
 # ---------------------------------------------------------------------------------------------- controllers
 
@@ -99,7 +119,8 @@ class UnicycleControllerConfig(Section):
     k_theta: NonNegFloat = Field(4.0, description="heading gain [1/s]")
 
 
-ControllerConfig = Annotated[UnicycleControllerConfig, Field(discriminator="type")]
+CONTROLLER_SECTIONS: dict[str, type[Section]] = {"unicycle": UnicycleControllerConfig}
+ControllerConfig = tagged(*CONTROLLER_SECTIONS.values(), default="unicycle")
 
 # ---------------------------------------------------------------------------------------------- policies
 
@@ -128,9 +149,7 @@ class RandomPolicyConfig(Section):
     forward_only: bool = True
 
 
-PolicyConfig = Annotated[
-    ExpertPolicyConfig | ConstantVelocityPolicyConfig | RandomPolicyConfig, Field(discriminator="type")
-]
+PolicyConfig = tagged(ExpertPolicyConfig, ConstantVelocityPolicyConfig, RandomPolicyConfig, default="expert")
 
 # ---------------------------------------------------------------------------------------------- tasks
 
@@ -161,7 +180,7 @@ class ObjectGoalTaskConfig(Section):
     require_stop: bool = True
 
 
-TaskConfig = Annotated[PointGoalTaskConfig | ObjectGoalTaskConfig, Field(discriminator="type")]
+TaskConfig = tagged(PointGoalTaskConfig, ObjectGoalTaskConfig, default="object_goal")
 
 # ---------------------------------------------------------------------------------------------- loop
 

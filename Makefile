@@ -1,0 +1,47 @@
+# NavFoM Lab. `make demo` and `make test` work on a fresh clone: `setup` builds .venv first.
+PY      ?= python3.11
+VENV    := .venv
+BIN     := $(VENV)/bin
+STAMP   := $(VENV)/.installed
+EXP     ?= experiments/quickstart.yaml
+
+.PHONY: setup demo test test-all bench lint format clean
+
+setup: $(STAMP)
+
+# torch first, pinned to the CPU wheel on disk: a bare torch requirement would pull a multi-GB CUDA build.
+# open3d needs libusb-1.0 at import time; install it from Debian when it is missing.
+$(STAMP): pyproject.toml
+	@if ! ldconfig -p 2>/dev/null | grep -q libusb-1.0.so.0; then \
+		echo "installing libusb-1.0-0 (needed by open3d)"; \
+		(apt-get update -qq && apt-get install -y -qq libusb-1.0-0) >/dev/null || \
+		echo "warning: could not install libusb-1.0-0; open3d will not import"; \
+	fi
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/pip install -q --disable-pip-version-check torch==2.13.0
+	$(BIN)/pip install -q --disable-pip-version-check -e '.[dev]'
+	touch $(STAMP)
+
+demo: setup
+	$(BIN)/navlab run $(EXP)
+
+test: setup
+	$(BIN)/pytest -q -n 2 --dist loadfile
+
+test-all: setup
+	$(BIN)/pytest -q -n 2 --dist loadfile -m ''
+
+bench: setup
+	$(BIN)/navlab bench timing
+	$(BIN)/navlab bench loop
+
+lint: setup
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+format: setup
+	$(BIN)/ruff format .
+	$(BIN)/ruff check --fix .
+
+clean:
+	rm -rf runs .pytest_cache .ruff_cache

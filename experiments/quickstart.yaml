@@ -1,0 +1,24 @@
+# Quickstart: a small wheeled robot in procedurally generated apartments goes to a named object
+# ("go to the red chair"). The expert plans 8 waypoints every 0.5 s; toppra times each plan under the
+# robot's limits; the unicycle controller tracks it at 50 Hz on PyBullet physics.
+name: quickstart
+seed: 0
+episodes: 4
+scene:
+  type: indoor
+  rooms: 4
+  size: [9.0, 7.0]
+robot:
+  type: wheeled
+policy:
+  type: expert
+task:
+  type: object_goal
+  success_radius: 1.0
+runner:
+  policy_hz: 2
+  max_time_s: 60
+output:
+  dir: runs
+  plot: true
+  video: false

@@ -1,0 +1,93 @@
+"""``navlab``: the lab's one command line. Parses arguments, loads the config, calls the runner.
+
+Bad input (a malformed experiment, a bad override, a missing file) exits 2 with one line on stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+
+from lab.config import ConfigError, dump_resolved, load_experiment
+
+EXIT_USAGE = 2
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="navlab", description="NavFoM Lab: run navigation experiments.")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    def add_config_args(p: argparse.ArgumentParser) -> None:
+        p.add_argument("file", help="experiment YAML")
+        p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
+                       help="override a config field, e.g. --set robot.mass=8 (repeatable)")
+
+    run = sub.add_parser("run", help="run an experiment (resumes a finished part)")
+    add_config_args(run)
+    run.add_argument("--out", default=None, help="root of run directories (default: output.dir)")
+    run.add_argument("--episodes", type=int, default=None, help="shorthand for --set episodes=N")
+    run.add_argument("--video", action="store_true", help="shorthand for --set output.video=true")
+    run.add_argument("--quiet", action="store_true", help="no progress bar or table")
+
+    val = sub.add_parser("validate", help="check an experiment file without running it")
+    add_config_args(val)
+    val.add_argument("--print", dest="show", action="store_true", help="print the resolved config")
+
+    bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
+    bench.add_argument("name", choices=["timing", "loop"])
+    bench.add_argument("--n", type=int, default=None, help="problem count (timing: plans; loop: episodes)")
+    return parser
+
+
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``navlab`` console script; returns the exit code."""
+    parser = _parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # argparse already printed its one-line usage error
+        return int(exc.code or 0)
+    try:
+        if args.command == "validate":
+            cfg = load_experiment(args.file, args.overrides)
+            print(dump_resolved(cfg) if args.show else f"{args.file}: ok ({cfg.episodes} episodes)")
+            return 0
+        if args.command == "run":
+            overrides = list(args.overrides)
+            if args.episodes is not None:
+                overrides.append(f"episodes={args.episodes}")
+            if args.video:
+                overrides.append("output.video=true")
+            cfg = load_experiment(args.file, overrides)
+            from lab.runner.experiment import run_experiment
+
+            result = run_experiment(cfg, args.out, quiet=args.quiet)
+            print(f"results: {result.run_dir}")
+            return 0
+        if args.command == "bench":
+            return _bench(args.name, args.n)
+    except ConfigError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("interrupted: finished episodes are saved; run the same command again to resume", file=sys.stderr)
+        return 130
+    return 0
+
+
+def _bench(name: str, n: int | None) -> int:
+    if name == "timing":
+        from lab.bench import timing
+
+        timing.main(**({"n": n} if n else {}))
+    else:
+        from lab.bench import loop
+
+        loop.main(**({"episodes": n} if n else {}))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

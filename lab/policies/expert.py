@@ -1,0 +1,76 @@
+"""The expert: follows the oracle's clearance-aware shortest path, 8 waypoints at a time.
+
+Like the paper's discrete-action data it turns on the spot when the path lies far off its heading
+(yaw steps of 15 degrees per waypoint), and it returns the all-zero stop plan inside the goal region.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from lab.config.schema import ExpertPolicyConfig
+from lab.policies import POLICIES
+from lab.policies.base import PolicyError, default_spacing
+from lab.protocols import Oracle
+from lab.types import NUM_WAYPOINTS, VALID_DIMS, Family, Observation, Rig, Waypoints, wrap_angle
+
+TURN_STEP = math.radians(15.0)  # the paper's atomic turn
+LOOKAHEAD = 0.4  # [m] the heading test looks this far along the path
+
+
+@POLICIES.register("expert")
+class ExpertPolicy:
+    """Privileged expert: needs the task's oracle at ``reset``."""
+
+    def __init__(self, cfg: ExpertPolicyConfig, family: Family, seed: int) -> None:
+        self.family = family
+        self.spacing = cfg.spacing or default_spacing(family)
+        self.turn_threshold = math.radians(cfg.turn_in_place_deg)
+        self.oracle: Oracle | None = None
+
+    def reset(self, instruction: str, rig: Rig, oracle: Oracle | None = None) -> None:
+        if oracle is None:
+            raise PolicyError("the expert policy needs the task's oracle")
+        self.oracle = oracle
+
+    def act(self, observation: Observation) -> Waypoints:
+        assert self.oracle is not None, "reset() first"
+        pose = observation.pose
+        valid = VALID_DIMS[self.family]
+        path = self.oracle.path(pose.xy)
+        if len(path) <= 1 or self.oracle.at_goal(pose.xy):
+            return Waypoints.stop(valid, pose, observation.t)
+        path = _smooth(path)
+        s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
+        ahead = np.interp(min(LOOKAHEAD, s[-1]), s, path[:, 0]), np.interp(min(LOOKAHEAD, s[-1]), s, path[:, 1])
+        bearing = math.atan2(ahead[1] - pose.y, ahead[0] - pose.x)
+        error = float(wrap_angle(bearing - pose.yaw))
+        if abs(error) > self.turn_threshold:
+            steps = np.minimum(np.arange(1, NUM_WAYPOINTS + 1) * TURN_STEP, abs(error)) * math.copysign(1, error)
+            local = np.zeros((NUM_WAYPOINTS, 4))
+            local[:, 3] = steps
+            return Waypoints(local, valid, pose, observation.t)
+        targets = np.minimum(np.arange(1, NUM_WAYPOINTS + 1) * self.spacing, s[-1])
+        xs, ys = np.interp(targets, s, path[:, 0]), np.interp(targets, s, path[:, 1])
+        # Heading along the path at each waypoint, from a short central difference.
+        d = 0.5 * self.spacing
+        x2, y2 = np.interp(targets + d, s, path[:, 0]), np.interp(targets + d, s, path[:, 1])
+        x1, y1 = np.interp(targets - d, s, path[:, 0]), np.interp(targets - d, s, path[:, 1])
+        yaw = np.arctan2(y2 - y1, x2 - x1)
+        yaw = np.where(np.hypot(x2 - x1, y2 - y1) < 1e-6, bearing, yaw)
+        world = np.stack([xs, ys, np.full_like(xs, pose.z), np.unwrap(np.concatenate([[pose.yaw], yaw]))[1:]], axis=1)
+        return Waypoints(pose.to_body(world), valid, pose, observation.t)
+
+
+def _smooth(path: np.ndarray, window: int = 5) -> np.ndarray:
+    """Moving average over grid-path points (endpoints kept) to remove the 8-connected staircase."""
+    if len(path) <= window:
+        return path
+    kernel = np.ones(window) / window
+    pad = window // 2
+    padded = np.pad(path, ((pad, pad), (0, 0)), mode="edge")
+    out = np.stack([np.convolve(padded[:, i], kernel, mode="valid") for i in range(2)], axis=1)
+    out[0], out[-1] = path[0], path[-1]
+    return out

@@ -1,0 +1,1 @@
+"""Run directories: the SQLite results store, trajectories, plots and videos."""

@@ -1,0 +1,89 @@
+"""Per-episode files: trajectories (npz), the top-down plot (PNG) and the camera video (GIF or MP4)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from lab.runner.episode import EpisodeRecord
+
+COLORS = {
+    "red": "#d62728", "green": "#2ca02c", "blue": "#1f77b4", "yellow": "#e6c229", "orange": "#ff7f0e",
+    "purple": "#9467bd", "white": "#f0f0f0", "black": "#222222", "brown": "#8c564b", "grey": "#8c8c8c",
+    "gray": "#8c8c8c",
+}
+
+
+def save_trajectories(rec: EpisodeRecord, path: Path) -> None:
+    """Executed and reference trajectories ``(K, 4)`` with times, collisions and all plans, as npz."""
+    plans = np.asarray(rec.plans) if rec.plans else np.zeros((0, 8, 4))
+    np.savez_compressed(path, plans=plans, **rec.arrays)
+
+
+def plot_topdown(rec: EpisodeRecord, path: Path) -> None:
+    """Map, objects, start, goal, shortest path, executed path, reference and plans, seen from above."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Circle, Rectangle
+
+    info = rec.scene_info
+    grid = info["occupancy"]
+    fig, ax = plt.subplots(figsize=(7, 6), dpi=110)
+    ax.imshow(grid.occupied, origin="lower", extent=grid.extent, cmap="Greys", vmin=0, vmax=1.6, interpolation="nearest")
+    for obj in info["objects"]:
+        hx, hy = obj.half_extents[:2]
+        rect = Rectangle(
+            (obj.position[0] - hx, obj.position[1] - hy), 2 * hx, 2 * hy,
+            angle=float(np.degrees(obj.yaw)), rotation_point="center",
+            facecolor=COLORS.get(obj.color, "#999999"), edgecolor="k", lw=0.5, alpha=0.9,
+        )
+        ax.add_patch(rect)
+        ax.annotate(obj.label, obj.position[:2], fontsize=5, ha="center", va="bottom", color="#333333")
+    for g in info["goal_points"]:
+        ax.add_patch(Circle(g, info["success_radius"], fill=False, ls="--", ec="#2ca02c", lw=1.0))
+        ax.plot(*g, marker="*", color="#2ca02c", ms=12)
+    sp = info["shortest_path"]
+    ax.plot(sp[:, 0], sp[:, 1], ":", color="#2ca02c", lw=1.2, label="shortest path")
+    for plan in rec.plans:
+        ax.plot(plan[:, 0], plan[:, 1], ".", color="#ff7f0e", ms=1.5, alpha=0.6)
+    if rec.arrays:
+        ref, ex = rec.arrays["reference"], rec.arrays["executed"]
+        ax.plot(ref[:, 0], ref[:, 1], "--", color="#ff7f0e", lw=0.9, label="reference")
+        ax.plot(ex[:, 0], ex[:, 1], "-", color="#1f77b4", lw=1.4, label="executed")
+        hits = rec.arrays["collision"].astype(bool)
+        if hits.any():
+            ax.plot(ex[hits, 0], ex[hits, 1], "x", color="#d62728", ms=4, label="contact")
+    start = info["start"]
+    ax.plot(start.x, start.y, "o", color="#1f77b4", ms=6, label="start")
+    ax.arrow(start.x, start.y, 0.4 * np.cos(start.yaw), 0.4 * np.sin(start.yaw), head_width=0.12, color="#1f77b4")
+    m = rec.metrics
+    ax.set_title(
+        f"episode {rec.index}: {rec.instruction}\n{rec.outcome.value}  SPL {m.get('spl', 0):.2f}  "
+        f"track RMSE {100 * m.get('track_rmse_pos', 0):.1f} cm",
+        fontsize=8,
+    )
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_aspect("equal")
+    ax.legend(fontsize=6, loc="upper right")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def save_video(frames: list[np.ndarray], path: Path, fps: float) -> Path:
+    """Write camera frames as MP4 (ffmpeg from imageio-ffmpeg) or, failing that, GIF; returns the path."""
+    import imageio.v2 as imageio
+
+    if not frames:
+        return path
+    try:
+        imageio.mimsave(path.with_suffix(".mp4"), frames, fps=fps, macro_block_size=1)
+        return path.with_suffix(".mp4")
+    except (ImportError, RuntimeError, OSError):
+        gif = path.with_suffix(".gif")
+        imageio.mimsave(gif, frames, duration=1.0 / fps)
+        return gif

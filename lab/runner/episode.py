@@ -1,0 +1,197 @@
+"""One closed-loop episode: plan at ``policy_hz``, time each plan with toppra, track it at ``control_hz``.
+
+The loop follows DESIGN.md's data flow. Everything an episode produces is returned in an
+:class:`EpisodeRecord`; failures (collision, stuck, timeout, a policy error, no valid task) are outcomes.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+import controllers
+import robots
+import scenes
+from lab import policies, tasks
+from lab.config.schema import CONTROLLER_SECTIONS, ExperimentConfig
+from lab.metrics.navigation import ndtw, path_length, spl
+from lab.metrics.tracking import tracking_metrics
+from lab.policies.base import PolicyError
+from lab.tasks.base import TaskSetupError
+from lab.timing import parameterize
+from lab.types import ALPHA_TASK, VALID_DIMS, Observation, Outcome, RobotState
+
+
+@dataclass
+class EpisodeRecord:
+    """Everything one episode produced: outcome, scalar metrics, and the logs behind them."""
+
+    index: int
+    seed: int
+    outcome: Outcome
+    reason: str
+    metrics: dict[str, float] = field(default_factory=dict)
+    instruction: str = ""
+    arrays: dict[str, np.ndarray] = field(default_factory=dict)  # time series for plots and storage
+    plans: list[np.ndarray] = field(default_factory=list)  # world-frame waypoints (8, 4) of every plan
+    frames: list[np.ndarray] = field(default_factory=list)  # tiled camera images, when video is on
+    scene_info: dict[str, Any] = field(default_factory=dict)  # occupancy, objects, goal points for plots
+
+
+def episode_seed(base_seed: int, index: int) -> int:
+    """Seed of episode ``index``: independent of every other episode, so resumed runs match fresh ones."""
+    return int(np.random.SeedSequence([base_seed, index]).generate_state(1)[0])
+
+
+def default_controller_config(key: str) -> Any:
+    """The default config section of the controller registered as ``key``."""
+    return CONTROLLER_SECTIONS[key]()
+
+
+def run_episode(cfg: ExperimentConfig, index: int, record_video: bool = False) -> EpisodeRecord:
+    """Run episode ``index`` of ``cfg`` in a fresh world and return its record."""
+    seed = episode_seed(cfg.seed, index)
+    scene = scenes.make(cfg.scene, seed)
+    try:
+        return _run(cfg, index, seed, scene, record_video)
+    finally:
+        scene.close()
+
+
+def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video: bool) -> EpisodeRecord:
+    wall_start = time.perf_counter()
+    robot = robots.make(cfg.robot, scene)
+    try:
+        task = tasks.make(cfg.task, scene, robot.radius, np.random.default_rng([seed, 1]))
+    except TaskSetupError as exc:
+        return EpisodeRecord(index, seed, Outcome.SETUP_FAILED, str(exc))
+    controller = controllers.make(cfg.controller or default_controller_config(robot.default_controller))
+    policy = policies.make(cfg.policy, robot.family, seed)
+    oracle = task.oracle()
+    robot.reset(task.start)
+    controller.reset()
+    rec = EpisodeRecord(index, seed, Outcome.TIMEOUT, "", instruction=task.instruction)
+    try:
+        policy.reset(task.instruction, robot.rig, oracle=oracle)
+    except PolicyError as exc:
+        rec.outcome, rec.reason = Outcome.POLICY_ERROR, str(exc)
+        return rec
+
+    control_hz = cfg.runner.control_hz or controller.rate_hz
+    dt = 1.0 / control_hz
+    steps_per_plan = max(int(round(control_hz / cfg.runner.policy_hz)), 1)
+    max_steps = int(math.ceil(cfg.runner.max_time_s / dt))
+    stuck_steps = int(round(cfg.runner.stuck_time_s / dt))
+    max_reach = cfg.timing.max_reach or 4.0 * ALPHA_TASK[robot.family][0]
+
+    log_t, log_exec, log_ref, log_coll = [], [], [], []
+    state: RobotState = robot.state()
+    log_t.append(state.t)
+    log_exec.append(state.pose.as_array())
+    log_ref.append(state.pose.as_array())
+    log_coll.append(False)
+    task.update(state)
+    reference = None
+    collisions, in_contact, fallbacks, stopped = 0, False, 0, False
+    status_counts: dict[str, int] = {}
+    plan_ms: list[float] = []
+    render_s = 0.0
+    for step in range(max_steps):
+        if step % steps_per_plan == 0:
+            t_render = time.perf_counter()
+            frames = scene.render(robot.rig, state.pose)
+            render_s += time.perf_counter() - t_render
+            if record_video:
+                rec.frames.append(np.concatenate([f.rgb for f in frames], axis=1))
+            obs = Observation(state.t, frames, task.instruction, robot.rig, state.pose, robot.family, state.velocity)
+            try:
+                plan = policy.act(obs)
+            except PolicyError as exc:
+                rec.outcome, rec.reason = Outcome.POLICY_ERROR, str(exc)
+                break
+            rec.plans.append(plan.world())
+            if plan.is_stop():
+                stopped = True
+                inside = task.in_goal(state.pose.xy)
+                rec.outcome = Outcome.SUCCESS if inside else Outcome.STOPPED_OUTSIDE
+                rec.reason = "stop plan inside the goal" if inside else "stop plan outside the goal"
+                break
+            t_plan = time.perf_counter()
+            reference = parameterize(plan, state, robot.limits, cfg.timing, max_reach=max_reach)
+            plan_ms.append(1e3 * (time.perf_counter() - t_plan))
+            status_counts[reference.status] = status_counts.get(reference.status, 0) + 1
+            fallbacks += int(reference.is_fallback)
+        assert reference is not None  # step 0 always plans
+        robot.apply(controller.command(state, reference.sample(state.t)))
+        robot.advance(dt)
+        scene.step_world(state.t + dt)
+        state = robot.state()
+        task.update(state)
+        touching = scene.in_collision(robot.body_id)
+        collisions += int(touching and not in_contact)
+        in_contact = touching
+        log_t.append(state.t)
+        log_exec.append(state.pose.as_array())
+        ref_now = reference.sample(state.t)
+        log_ref.append(np.array([*ref_now.position, ref_now.yaw]))
+        log_coll.append(touching)
+        if touching and cfg.runner.end_on_collision:
+            rec.outcome, rec.reason = Outcome.COLLISION, f"collision at t = {state.t:.2f} s"
+            break
+        if not task.require_stop and task.in_goal(state.pose.xy):
+            rec.outcome, rec.reason = Outcome.SUCCESS, "entered the goal region"
+            break
+        if len(log_exec) > stuck_steps:
+            moved = float(np.hypot(*(log_exec[-1][:2] - log_exec[-1 - stuck_steps][:2])))
+            if moved < cfg.runner.stuck_distance:
+                rec.outcome = Outcome.STUCK
+                rec.reason = f"moved {moved:.2f} m in the last {cfg.runner.stuck_time_s:g} s"
+                break
+    else:
+        rec.reason = f"no stop within {cfg.runner.max_time_s} s"
+
+    wall = time.perf_counter() - wall_start
+    t = np.asarray(log_t)
+    executed, ref = np.asarray(log_exec), np.asarray(log_ref)
+    track = tracking_metrics(executed[1:], ref[1:], planar=not VALID_DIMS[robot.family][2])
+    success = rec.outcome == Outcome.SUCCESS
+    walked = path_length(executed[:, :2])
+    shortest = oracle.shortest_path_length(task.start.xy)
+    final_xy = executed[-1, :2]
+    rec.metrics = {
+        "success": float(success),
+        "oracle_success": float(task.min_distance_seen <= task.success_radius),
+        "spl": spl(success, shortest, walked),
+        "navigation_error": task.distance_to_goal(final_xy),
+        "ndtw": ndtw(oracle.shortest_path(task.start.xy), executed[:, :2]),
+        "path_length": walked,
+        "shortest_path": shortest,
+        "collisions": float(collisions),
+        "collision_steps": float(np.sum(log_coll)),
+        "track_rmse_pos": track.rmse_pos,
+        "track_max_pos": track.max_pos,
+        "track_rmse_yaw": track.rmse_yaw,
+        "timing_fallbacks": float(fallbacks),
+        "plans": float(len(rec.plans)),
+        "plan_ms_median": float(np.median(plan_ms)) if plan_ms else 0.0,
+        "sim_time": float(t[-1]),
+        "wall_time": wall,
+        "real_time_factor": float(t[-1] / wall) if wall > 0 else 0.0,
+        "render_ms_per_plan": 1e3 * render_s / max(len(rec.plans), 1),
+        "stopped": float(stopped),
+    }
+    rec.arrays = {"t": t, "executed": executed, "reference": ref, "collision": np.asarray(log_coll)}
+    rec.scene_info = {
+        "occupancy": scene.occupancy,
+        "objects": scene.objects,
+        "goal_points": task.goal_points(),
+        "success_radius": task.success_radius,
+        "shortest_path": oracle.shortest_path(task.start.xy),
+        "start": task.start,
+        "timing_status": status_counts,
+    }
+    return rec

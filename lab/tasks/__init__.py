@@ -1,0 +1,18 @@
+"""Navigation tasks: start, goal, instruction and success rule. Registry keyed by the config's ``type``."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from lab.registry import Registry
+
+TASKS: Registry[Any] = Registry("task")
+TASKS.register_lazy("point_goal", "lab.tasks.point_goal:PointGoalTask")
+TASKS.register_lazy("object_goal", "lab.tasks.object_goal:ObjectGoalTask")
+
+
+def make(cfg: Any, scene: Any, robot_radius: float, rng: np.random.Generator) -> Any:
+    """Build the task of config section ``cfg`` in ``scene`` for a body of ``robot_radius`` [m]."""
+    return TASKS.get(cfg.type)(cfg, scene, robot_radius, rng)

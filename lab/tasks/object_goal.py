@@ -1,0 +1,50 @@
+"""ObjectNav: "go to the red chair". Success within ``success_radius`` of the object's footprint."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lab.config.schema import ObjectGoalTaskConfig
+from lab.planning import GoalOracle
+from lab.tasks import TASKS
+from lab.tasks.base import GoalTask, TaskSetupError
+from lab.types import SceneObject
+
+
+@TASKS.register("object_goal")
+class ObjectGoalTask(GoalTask):
+    """Go to any object matching the target label; the goal region surrounds all of them."""
+
+    def __init__(self, cfg: ObjectGoalTaskConfig, scene, robot_radius: float, rng: np.random.Generator) -> None:
+        super().__init__(cfg.success_radius, cfg.require_stop)
+        if cfg.target is not None:
+            candidates = list(scene.find_objects(cfg.target))
+            if not candidates:
+                raise TaskSetupError(f"no '{cfg.target}' in scene {scene.seed}")
+            label = cfg.target
+        else:
+            order = rng.permutation(len(scene.objects))
+            candidates = [scene.objects[int(order[0])]] if len(order) else []
+            if not candidates:
+                raise TaskSetupError(f"scene {scene.seed} has no objects")
+            label = candidates[0].label
+            candidates = list(scene.find_objects(label))
+        self.targets: list[SceneObject] = candidates
+        self.label = label
+        grid = scene.occupancy
+        xs, ys = grid.cell_centres()
+        pts = np.stack([xs, ys], axis=-1)
+        dist = np.min([o.footprint_distance(pts) for o in candidates], axis=0)
+        # Sources: free cells close to the footprint, starting at their distance to it.
+        near = dist <= robot_radius + 3 * grid.resolution
+        cells = np.argwhere(near)
+        self._oracle = GoalOracle(
+            grid, scene.clearance_map, robot_radius, cells, dist[near], cfg.success_radius
+        )
+        if not self._oracle.reachable:
+            raise TaskSetupError(f"'{label}' is not reachable in scene {scene.seed}")
+        self.start = self._sample_start(scene, robot_radius, rng, cfg.min_distance, 1e9)
+        self.instruction = f"go to the {label}"
+
+    def goal_points(self) -> np.ndarray:
+        return np.array([o.position[:2] for o in self.targets], dtype=float)

@@ -1,0 +1,99 @@
+"""Malformed experiments exit 2 with one line naming the field; overrides and the resolved config."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from lab.cli import main
+from lab.config import ConfigError, config_hash, dump_resolved, load_experiment
+
+ROOT = Path(__file__).resolve().parents[3]
+
+# (file content, text the one-line error must contain)
+MALFORMED = [
+    ("name: x\nscene: {type: indoor\n", "invalid YAML (line"),
+    ("name: x\nrobot: {type: wheeled, mas: 3}\n", "robot.mas: unknown key"),
+    ("episodes: many\n", "episodes: input should be a valid integer"),
+    ("robot: {type: wheeled, mass: -1}\n", "robot.mass: must be > 0"),
+    ("scene: {type: castle}\n", "scene.type: unknown scene type 'castle'"),
+    ("policy: {type: oracle_gpt}\n", "policy.type: unknown policy type 'oracle_gpt'"),
+    ("task: {type: object_goal, success_radius: 0}\n", "task.success_radius: must be > 0"),
+    ("runner: {policy_hz: 2, control_hz: 1}\n", "control_hz"),
+    ("robot: {type: wheeled, cameras: [{width: 4}]}\n", "robot.cameras.0.width: must be >= 8"),
+    ("- just\n- a list\n", "top level must be a mapping"),
+    ("scene: {rooms: 1}\n", "scene.rooms: must be >= 2"),
+    ("task: {type: point_goal, min_distance: 5, max_distance: 2}\n", "task: max_distance must exceed"),
+    ("timing: {grid_points: 2.5}\n", "timing.grid_points"),
+    ("scene: {type: indoor, size: [9, .nan]}\n", "scene.size.1"),
+]
+
+
+@pytest.mark.parametrize("content,expected", MALFORMED)
+def test_malformed_file_exits_2_with_one_line(tmp_path, capsys, content, expected):
+    path = tmp_path / "bad.yaml"
+    path.write_text(content)
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1, err
+    assert expected in err, err
+    assert "Traceback" not in err
+
+
+def test_missing_file_exits_2(capsys):
+    assert main(["validate", "/nonexistent/exp.yaml"]) == 2
+    assert "no such experiment file" in capsys.readouterr().err
+
+
+def test_console_script_prints_no_traceback(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("robot: {type: wheeled, wheel_radius: 9}\n")
+    proc = subprocess.run([sys.executable, "-m", "lab.cli", "validate", str(path)], capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == "error: robot.wheel_radius: must be <= 0.3, got 9"
+
+
+def test_overrides_reach_nested_fields(tmp_path):
+    path = tmp_path / "e.yaml"
+    path.write_text("name: e\nrobot: {type: wheeled}\n")
+    cfg = load_experiment(path, ["robot.mass=8.5", "runner.policy_hz=4", "task.target=red chair", "episodes=3"])
+    assert cfg.robot.mass == 8.5
+    assert cfg.runner.policy_hz == 4.0
+    assert cfg.task.target == "red chair"
+    assert cfg.episodes == 3
+
+
+def test_bad_override_is_a_config_error(tmp_path):
+    path = tmp_path / "e.yaml"
+    path.write_text("name: e\n")
+    with pytest.raises(ConfigError, match="expected PATH=VALUE"):
+        load_experiment(path, ["robot.mass"])
+    with pytest.raises(ConfigError, match="name is not a mapping"):
+        load_experiment(path, ["name.x=1"])
+
+
+def test_resolved_config_round_trips_and_hash_is_stable(tmp_path):
+    path = tmp_path / "e.yaml"
+    path.write_text("name: e\nepisodes: 2\n")
+    cfg = load_experiment(path)
+    again = tmp_path / "resolved.yaml"
+    again.write_text(dump_resolved(cfg))
+    cfg2 = load_experiment(again)
+    assert cfg2 == cfg
+    assert config_hash(cfg2) == config_hash(cfg)
+    assert config_hash(load_experiment(path, ["seed=5"])) != config_hash(cfg)
+    # output settings do not change which results a config owns
+    assert config_hash(load_experiment(path, ["output.plot=false"])) == config_hash(cfg)
+    assert yaml.safe_load(again.read_text())["robot"]["type"] == "wheeled"
+
+
+def test_every_shipped_experiment_validates():
+    files = sorted((ROOT / "experiments").rglob("*.yaml"))
+    assert len(files) >= 2
+    for f in files:
+        cfg = load_experiment(f)
+        assert cfg.episodes >= 1, f
