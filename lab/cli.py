@@ -20,8 +20,14 @@ def _parser() -> argparse.ArgumentParser:
 
     def add_config_args(p: argparse.ArgumentParser) -> None:
         p.add_argument("file", help="experiment YAML")
-        p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
-                       help="override a config field, e.g. --set robot.mass=8 (repeatable)")
+        p.add_argument(
+            "--set",
+            dest="overrides",
+            action="append",
+            default=[],
+            metavar="PATH=VALUE",
+            help="override a config field, e.g. --set robot.mass=8 (repeatable)",
+        )
 
     run = sub.add_parser("run", help="run an experiment (resumes a finished part)")
     add_config_args(run)
@@ -38,8 +44,6 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("name", choices=["timing", "loop"])
     bench.add_argument("--n", type=int, default=None, help="problem count (timing: plans; loop: episodes)")
     return parser
-
-
 
 
 def main(argv: Sequence[str] | None = None) -> int:

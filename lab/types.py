@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 
 import numpy as np
 
@@ -18,7 +18,7 @@ NUM_WAYPOINTS = 8  # M in the paper
 DIMS = ("x", "y", "z", "yaw")
 
 
-class Family(str, Enum):
+class Family(StrEnum):
     """Embodiment family; selects the waypoint scale ``alpha_task`` and the valid dims."""
 
     INDOOR = "indoor"
@@ -299,7 +299,7 @@ class CarCommand:
 Command = TwistCommand | RotorCommand | CarCommand
 
 
-class Outcome(str, Enum):
+class Outcome(StrEnum):
     """How an episode ended. Failures are outcomes, counted in the metrics."""
 
     SUCCESS = "success"

@@ -18,7 +18,7 @@ class EmptyScene(PyBulletScene):
         super().__init__(seed)
         half = cfg.size / 2
         self.floor_id = add_floor(self.client, half, (0.75, 0.75, 0.72, 1.0))
-        n = int(round(cfg.size / cfg.resolution))
+        n = round(cfg.size / cfg.resolution)
         self.occupancy = OccupancyGrid(np.zeros((n, n), dtype=bool), (-half, -half), cfg.resolution)
         # No obstacles: clearance is the distance to the floor's edge.
         xs, ys = self.occupancy.cell_centres()

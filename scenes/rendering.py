@@ -61,7 +61,11 @@ class RigRenderer:
                 physicsClientId=self.client,
             )
             rgb = np.asarray(rgba, dtype=np.uint8).reshape(cam.height_px, cam.width, 4)[:, :, :3].copy()
-            d = linearize_depth(np.asarray(zbuf, dtype=np.float64).reshape(cam.height_px, cam.width), cam.near, cam.far) if depth else None
+            d = (
+                linearize_depth(np.asarray(zbuf, dtype=np.float64).reshape(cam.height_px, cam.width), cam.near, cam.far)
+                if depth
+                else None
+            )
             frames.append(Frame(rgb=rgb, depth=d))
         return tuple(frames)
 

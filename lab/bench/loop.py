@@ -54,12 +54,18 @@ def main(episodes: int = 3) -> None:
 
     rows = run(episodes)
     table = Table(title=f"closed-loop speed, quickstart episodes 0-{episodes - 1} (higher RTF is faster)")
-    for col in ("rig", "episodes", "RTF (median)", "sim [s]", "wall [s]", "render [ms/plan]", "toppra [ms/plan]", "SR"):
+    for col in ("rig", "episodes", "RTF (median)", "sim (s)", "wall (s)", "render (ms/plan)", "toppra (ms/plan)", "SR"):
         table.add_column(col, justify="right")
     for r in rows:
         table.add_row(
-            r["rig"], str(r["episodes"]), f"{r['rtf_median']:.1f}x", f"{r['sim_s']:.1f}", f"{r['wall_s']:.1f}",
-            f"{r['render_ms']:.1f}", f"{r['plan_ms']:.2f}", f"{100 * r['success']:.0f}%",
+            r["rig"],
+            str(r["episodes"]),
+            f"{r['rtf_median']:.1f}x",
+            f"{r['sim_s']:.1f}",
+            f"{r['wall_s']:.1f}",
+            f"{r['render_ms']:.1f}",
+            f"{r['plan_ms']:.2f}",
+            f"{100 * r['success']:.0f}%",
         )
     if len(rows) == 2:
         table.caption = f"4-camera / 1-camera RTF ratio: {rows[1]['rtf_median'] / rows[0]['rtf_median']:.2f}"

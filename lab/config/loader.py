@@ -87,9 +87,8 @@ def format_error(exc: ValidationError, raw: Any) -> str:
     if kind == "union_tag_invalid":
         ctx = err.get("ctx", {})
         expected = ctx.get("expected_tags", "").replace("'", "")
-        return f"{_join(path + ['type'])}: unknown {path[-1] if path else 'component'} type {ctx.get('tag')!r} (expected one of: {expected})"
-    if kind == "union_tag_not_found":
-        return f"{_join(path + ['type'])}: missing; every {path[-1] if path else 'component'} section names its type"
+        section = path[-1] if path else "component"
+        return f"{_join([*path, 'type'])}: unknown {section} type {ctx.get('tag')!r} (expected one of: {expected})"
     if kind == "extra_forbidden":
         return f"{_join(path)}: unknown key"
     if kind == "missing":
@@ -114,10 +113,9 @@ def _data_path(loc: tuple[Any, ...], raw: Any) -> list[str]:
     out: list[str] = []
     node = raw
     for part in loc:
-        if isinstance(node, dict) and part in node:
-            node = node[part]
-            out.append(str(part))
-        elif isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
+        in_dict = isinstance(node, dict) and part in node
+        in_list = isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node)
+        if in_dict or in_list:
             node = node[part]
             out.append(str(part))
         elif isinstance(node, dict | list):

@@ -42,7 +42,7 @@ def resample(points: np.ndarray, spacing: float = RESAMPLE_SPACING) -> np.ndarra
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
     if s[-1] <= 1e-9:
         return points[:1].copy()
-    n = max(int(math.ceil(s[-1] / spacing)), 1)
+    n = max(math.ceil(s[-1] / spacing), 1)
     targets = np.linspace(0.0, s[-1], n + 1)
     return np.stack([np.interp(targets, s, points[:, i]) for i in range(points.shape[1])], axis=1)
 
@@ -60,7 +60,9 @@ def dtw(reference: np.ndarray, query: np.ndarray) -> float:
     return float(acc[-1, -1])
 
 
-def ndtw(reference: np.ndarray, query: np.ndarray, d_th: float = NDTW_THRESHOLD, spacing: float = RESAMPLE_SPACING) -> float:
+def ndtw(
+    reference: np.ndarray, query: np.ndarray, d_th: float = NDTW_THRESHOLD, spacing: float = RESAMPLE_SPACING
+) -> float:
     """Normalised DTW in ``(0, 1]`` of the executed path ``query`` against ``reference``."""
     r, q = resample(reference, spacing), resample(query, spacing)
     if len(r) == 0 or len(q) == 0:

@@ -50,4 +50,6 @@ class RandomPolicy:
         if self.forward_only:
             u[:, 0] = np.abs(u[:, 0])
         u = u[np.argsort(u[:, 0])]
-        return Waypoints(u * np.asarray(ALPHA_TASK[self.family]), VALID_DIMS[self.family], observation.pose, observation.t)
+        return Waypoints(
+            u * np.asarray(ALPHA_TASK[self.family]), VALID_DIMS[self.family], observation.pose, observation.t
+        )

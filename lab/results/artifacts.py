@@ -9,8 +9,16 @@ import numpy as np
 from lab.runner.episode import EpisodeRecord
 
 COLORS = {
-    "red": "#d62728", "green": "#2ca02c", "blue": "#1f77b4", "yellow": "#e6c229", "orange": "#ff7f0e",
-    "purple": "#9467bd", "white": "#f0f0f0", "black": "#222222", "brown": "#8c564b", "grey": "#8c8c8c",
+    "red": "#d62728",
+    "green": "#2ca02c",
+    "blue": "#1f77b4",
+    "yellow": "#e6c229",
+    "orange": "#ff7f0e",
+    "purple": "#9467bd",
+    "white": "#f0f0f0",
+    "black": "#222222",
+    "brown": "#8c564b",
+    "grey": "#8c8c8c",
     "gray": "#8c8c8c",
 }
 
@@ -27,23 +35,34 @@ def plot_topdown(rec: EpisodeRecord, path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.patches import Circle, Rectangle
+    from matplotlib.patches import Rectangle
 
     info = rec.scene_info
     grid = info["occupancy"]
     fig, ax = plt.subplots(figsize=(7, 6), dpi=110)
-    ax.imshow(grid.occupied, origin="lower", extent=grid.extent, cmap="Greys", vmin=0, vmax=1.6, interpolation="nearest")
+    ax.imshow(
+        grid.occupied, origin="lower", extent=grid.extent, cmap="Greys", vmin=0, vmax=1.6, interpolation="nearest"
+    )
     for obj in info["objects"]:
         hx, hy = obj.half_extents[:2]
         rect = Rectangle(
-            (obj.position[0] - hx, obj.position[1] - hy), 2 * hx, 2 * hy,
-            angle=float(np.degrees(obj.yaw)), rotation_point="center",
-            facecolor=COLORS.get(obj.color, "#999999"), edgecolor="k", lw=0.5, alpha=0.9,
+            (obj.position[0] - hx, obj.position[1] - hy),
+            2 * hx,
+            2 * hy,
+            angle=float(np.degrees(obj.yaw)),
+            rotation_point="center",
+            facecolor=COLORS.get(obj.color, "#999999"),
+            edgecolor="k",
+            lw=0.5,
+            alpha=0.9,
         )
         ax.add_patch(rect)
         ax.annotate(obj.label, obj.position[:2], fontsize=5, ha="center", va="bottom", color="#333333")
+    if "goal_distance" in info:  # the true success region: geodesic distance to the target <= radius
+        xs, ys = grid.cell_centres()
+        dist = np.where(np.isfinite(info["goal_distance"]), info["goal_distance"], 1e6)
+        ax.contour(xs, ys, dist, levels=[info["success_radius"]], colors="#2ca02c", linestyles="--", linewidths=1.0)
     for g in info["goal_points"]:
-        ax.add_patch(Circle(g, info["success_radius"], fill=False, ls="--", ec="#2ca02c", lw=1.0))
         ax.plot(*g, marker="*", color="#2ca02c", ms=12)
     sp = info["shortest_path"]
     ax.plot(sp[:, 0], sp[:, 1], ":", color="#2ca02c", lw=1.2, label="shortest path")

@@ -45,7 +45,13 @@ class ResultsStore:
         return {r[0] for r in rows}
 
     def add(
-        self, config_hash: str, episode: int, seed: int, outcome: str, reason: str, instruction: str,
+        self,
+        config_hash: str,
+        episode: int,
+        seed: int,
+        outcome: str,
+        reason: str,
+        instruction: str,
         metrics: dict[str, float],
     ) -> None:
         """Insert one episode's row (an existing row for the same key is an error: never written twice)."""
@@ -53,8 +59,16 @@ class ResultsStore:
             self._db.execute(
                 "INSERT INTO episodes VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                 (
-                    config_hash, episode, seed, outcome, reason, instruction,
-                    metrics.get("success"), metrics.get("spl"), json.dumps(metrics, sort_keys=True), time.time(),
+                    config_hash,
+                    episode,
+                    seed,
+                    outcome,
+                    reason,
+                    instruction,
+                    metrics.get("success"),
+                    metrics.get("spl"),
+                    json.dumps(metrics, sort_keys=True),
+                    time.time(),
                 ),
             )
 
@@ -68,8 +82,15 @@ class ResultsStore:
         out = []
         for h, ep, seed, outcome, reason, instr, metrics in self._db.execute(query + " ORDER BY episode", args):
             out.append(
-                {"config_hash": h, "episode": ep, "seed": seed, "outcome": outcome, "reason": reason,
-                 "instruction": instr, "metrics": json.loads(metrics)}
+                {
+                    "config_hash": h,
+                    "episode": ep,
+                    "seed": seed,
+                    "outcome": outcome,
+                    "reason": reason,
+                    "instruction": instr,
+                    "metrics": json.loads(metrics),
+                }
             )
         return out
 

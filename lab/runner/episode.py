@@ -83,9 +83,9 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
 
     control_hz = cfg.runner.control_hz or controller.rate_hz
     dt = 1.0 / control_hz
-    steps_per_plan = max(int(round(control_hz / cfg.runner.policy_hz)), 1)
-    max_steps = int(math.ceil(cfg.runner.max_time_s / dt))
-    stuck_steps = int(round(cfg.runner.stuck_time_s / dt))
+    steps_per_plan = max(round(control_hz / cfg.runner.policy_hz), 1)
+    max_steps = math.ceil(cfg.runner.max_time_s / dt)
+    stuck_steps = round(cfg.runner.stuck_time_s / dt)
     max_reach = cfg.timing.max_reach or 4.0 * ALPHA_TASK[robot.family][0]
 
     log_t, log_exec, log_ref, log_coll = [], [], [], []
@@ -190,6 +190,7 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
         "objects": scene.objects,
         "goal_points": task.goal_points(),
         "success_radius": task.success_radius,
+        "goal_distance": oracle.target.distance,
         "shortest_path": oracle.shortest_path(task.start.xy),
         "start": task.start,
         "timing_status": status_counts,

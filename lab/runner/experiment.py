@@ -30,7 +30,14 @@ def run_dir_for(cfg: ExperimentConfig, root: str | Path | None = None) -> Path:
 def run_experiment(cfg: ExperimentConfig, root: str | Path | None = None, quiet: bool = False) -> RunResult:
     """Run every episode of ``cfg`` not yet in the run's store; print progress and the summary table."""
     from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
 
     from lab.results.artifacts import plot_topdown, save_trajectories, save_video
     from lab.runner.episode import episode_seed, run_episode
@@ -47,8 +54,12 @@ def run_experiment(cfg: ExperimentConfig, root: str | Path | None = None, quiet:
         if done:
             console.print(f"[dim]resuming: {len(done)} episode(s) already in {run_dir / 'results.db'}[/dim]")
         columns = (
-            TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
-            TextColumn("{task.fields[last]}"), TimeElapsedColumn(), TimeRemainingColumn(),
+            TextColumn("[bold]{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.fields[last]}"),
+            TimeElapsedColumn(),
+            TimeRemainingColumn(),
         )
         with Progress(*columns, console=console, disable=quiet) as progress:
             bar = progress.add_task(cfg.name, total=len(todo), last="")

@@ -12,14 +12,14 @@ COLUMNS = (
     ("success", "SR", 100.0, "{:.0f}%"),
     ("oracle_success", "OS", 100.0, "{:.0f}%"),
     ("spl", "SPL", 1.0, "{:.3f}"),
-    ("navigation_error", "NE [m]", 1.0, "{:.2f}"),
+    ("navigation_error", "NE (m)", 1.0, "{:.2f}"),
     ("ndtw", "nDTW", 1.0, "{:.3f}"),
     ("collisions", "collisions", 1.0, "{:.2f}"),
-    ("track_rmse_pos", "track RMSE [cm]", 100.0, "{:.1f}"),
-    ("track_max_pos", "track max [cm]", 100.0, "{:.1f}"),
-    ("track_rmse_yaw", "yaw RMSE [deg]", 57.29577951308232, "{:.1f}"),
+    ("track_rmse_pos", "track RMSE (cm)", 100.0, "{:.1f}"),
+    ("track_max_pos", "track max (cm)", 100.0, "{:.1f}"),
+    ("track_rmse_yaw", "yaw RMSE (deg)", 57.29577951308232, "{:.1f}"),
     ("timing_fallbacks", "fallbacks", 1.0, "{:.1f}"),
-    ("sim_time", "time [s]", 1.0, "{:.1f}"),
+    ("sim_time", "episode time (s)", 1.0, "{:.1f}"),
     ("real_time_factor", "RTF", 1.0, "{:.1f}x"),
 )
 
@@ -31,23 +31,30 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
     """
     ran = [r for r in rows if r["metrics"]]
     keys = sorted({k for r in ran for k in r["metrics"]})
-    means = {k: float(np.mean([r["metrics"][k] for r in ran if k in r["metrics"]])) for k in keys}
-    return {"episodes": len(rows), "ran": len(ran), "means": means, "outcomes": Counter(r["outcome"] for r in rows)}
+    values = {k: np.array([r["metrics"][k] for r in ran if k in r["metrics"]], dtype=float) for k in keys}
+    return {
+        "episodes": len(rows),
+        "ran": len(ran),
+        "means": {k: float(v.mean()) for k, v in values.items()},
+        "std": {k: float(v.std()) for k, v in values.items()},
+        "min": {k: float(v.min()) for k, v in values.items()},
+        "max": {k: float(v.max()) for k, v in values.items()},
+        "outcomes": Counter(r["outcome"] for r in rows),
+    }
 
 
 def summary_table(summary: dict[str, Any], title: str):
-    """A rich Table of the summary (one row: means over episodes)."""
+    """A rich Table, one metric a row: mean, standard deviation, min and max over the episodes."""
     from rich.table import Table
 
-    table = Table(title=title, title_style="bold")
-    table.add_column("episodes", justify="right")
-    for _, name, _, _ in COLUMNS:
-        table.add_column(name, justify="right")
-    means = summary["means"]
-    cells = [f"{summary['ran']}/{summary['episodes']}"]
-    for key, _, scale, fmt in COLUMNS:
-        cells.append(fmt.format(means[key] * scale) if key in means else "-")
-    table.add_row(*cells)
+    table = Table(title=title, title_style="bold", caption=f"{summary['ran']} of {summary['episodes']} episodes ran")
+    table.add_column("metric")
+    for col in ("mean", "std", "min", "max"):
+        table.add_column(col, justify="right")
+    for key, name, scale, fmt in COLUMNS:
+        if key in summary["means"]:
+            stats = (summary[s][key] * scale for s in ("means", "std", "min", "max"))
+            table.add_row(name, *(fmt.format(v) for v in stats))
     return table
 
 

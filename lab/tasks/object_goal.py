@@ -38,9 +38,7 @@ class ObjectGoalTask(GoalTask):
         # Sources: free cells close to the footprint, starting at their distance to it.
         near = dist <= robot_radius + 3 * grid.resolution
         cells = np.argwhere(near)
-        self._oracle = GoalOracle(
-            grid, scene.clearance_map, robot_radius, cells, dist[near], cfg.success_radius
-        )
+        self._oracle = GoalOracle(grid, scene.clearance_map, robot_radius, cells, dist[near], cfg.success_radius)
         if not self._oracle.reachable:
             raise TaskSetupError(f"'{label}' is not reachable in scene {scene.seed}")
         self.start = self._sample_start(scene, robot_radius, rng, cfg.min_distance, 1e9)

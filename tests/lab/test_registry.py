@@ -50,7 +50,7 @@ def test_every_registered_component_resolves():
     from lab import policies, tasks
 
     for reg in (scenes.SCENES, robots.ROBOTS, controllers.CONTROLLERS, policies.POLICIES, tasks.TASKS):
-        for key in reg.keys():
+        for key in reg.keys():  # noqa: SIM118 (a Registry, not a dict)
             assert callable(reg.get(key)), (reg.kind, key)
 
 

@@ -1,0 +1,117 @@
+"""A procedurally generated apartment in PyBullet: rooms, walls with doorways, and named furniture.
+
+World coordinates: the apartment of ``cfg.size = (W, D)`` [m] is centred on the world origin and spans
+``[-W/2, W/2] x [-D/2, D/2]``; the exterior walls are centred on that rectangle's edges, the floor's top face is
+z = 0, and the occupancy grid covers the apartment plus 0.5 m on every side (outside the walls counts as
+occupied). Everything follows from ``numpy.random.default_rng(seed)``: the same seed gives the same plan,
+furniture (names, poses, colours), body ids and occupancy grid, bit for bit.
+
+Modules: ``plan`` (Room, Door, WallBox, Layout), ``layout`` (generating a plan), ``furniture`` (catalogue),
+``placement`` (furnishing with reachability checks), ``occupancy`` (rasterising), ``build`` (PyBullet bodies),
+``query`` (naming objects).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+from lab.config.schema import IndoorSceneConfig
+from lab.types import OccupancyGrid, SceneObject
+from scenes import SCENES
+from scenes.indoor.build import FLOOR_RGBA, build_furniture, build_walls
+from scenes.indoor.layout import Door, Layout, Room, generate_layout
+from scenes.indoor.occupancy import layout_occupancy, room_masks
+from scenes.indoor.placement import place_furniture
+from scenes.indoor.query import parse
+from scenes.world import PyBulletScene, add_floor
+
+__all__ = ["Door", "IndoorScene", "Layout", "Room"]
+
+
+# Defined here, not in a submodule: the registry's lazy entry is "scenes.indoor:IndoorScene" and register()
+# refuses the same key under another module path.
+@SCENES.register("indoor")
+class IndoorScene(PyBulletScene):
+    """An apartment of ``cfg.rooms`` rooms (fewer only when ``cfg.size`` cannot hold that many rooms of 2.2 m)
+    with ``cfg.furniture_per_room`` pieces each (fewer where a piece would block a path; see
+    :mod:`scenes.indoor.placement`).
+
+    Attributes:
+        layout: the floor plan (rooms, doors, wall pieces).
+        rooms: the rooms, bottom row first, left to right.
+        doors: the doorways.
+        objects: the furniture as scene objects.
+        occupancy: walls, outside and furniture footprints at ``cfg.resolution`` [m].
+        wall_ids: the PyBullet bodies holding the walls (16 pieces per body).
+    """
+
+    def __init__(self, cfg: IndoorSceneConfig, seed: int) -> None:
+        seed = cfg.seed if cfg.seed is not None else seed
+        super().__init__(seed)
+        self.cfg = cfg
+        try:
+            self._build(cfg, np.random.default_rng(seed))
+        except BaseException:
+            self.close()  # a failed build must not leak its physics client
+            raise
+        self._free_cells: dict[float, np.ndarray] = {}
+
+    def _build(self, cfg: IndoorSceneConfig, rng: np.random.Generator) -> None:
+        """Plan, furnish, rasterise, then create the bodies (in that order, so the rng stream is fixed)."""
+        self.layout: Layout = generate_layout(rng, cfg.size, cfg.rooms, cfg.door_width)
+        self.rooms: tuple[Room, ...] = self.layout.rooms
+        self.doors: tuple[Door, ...] = self.layout.doors
+        walls = layout_occupancy(self.layout, cfg.resolution)
+        placements, occupied = place_furniture(rng, self.layout, walls, cfg.furniture_per_room)
+        occupied.setflags(write=False)
+        self.occupancy = OccupancyGrid(occupied, walls.origin, cfg.resolution)
+        half = max(cfg.size) / 2 + 1.0
+        self.floor_id = add_floor(self.client, half, FLOOR_RGBA)
+        self.wall_ids: tuple[int, ...] = build_walls(self.client, self.layout, cfg.wall_height)
+        self.objects: tuple[SceneObject, ...] = build_furniture(self.client, placements)
+
+    def room_at(self, xy: np.ndarray) -> Room | None:
+        """The room whose bounds (to the wall centre lines) contain ``xy`` [m], or None outside the apartment."""
+        return next((r for r in self.rooms if r.contains(np.asarray(xy, dtype=float))), None)
+
+    def find_objects(self, query: str) -> list[SceneObject]:
+        """Objects a phrase names, case-insensitively, with plurals and synonyms: "red chair", "Couches",
+        "potted plant", "tv". A colour alone ("the red one") matches every object of that colour; a phrase naming
+        an unknown thing ("purple unicorn") or nothing matches none."""
+        color, category, rest = parse(query)
+        if category is None and (color is None or rest):
+            return []
+        return [
+            o
+            for o in self.objects
+            if (category is None or o.category == category) and (color is None or o.color == color)
+        ]
+
+    def labels(self) -> list[str]:
+        """Distinct "colour category" labels of the scene's objects, sorted."""
+        return sorted({o.label for o in self.objects})
+
+    def sample_free_point(self, rng: np.random.Generator, radius: float) -> np.ndarray:
+        """A point ``(2,)`` [m] inside some room whose clearance exceeds ``radius`` [m].
+
+        Drawn uniformly over the room-interior cells of the biggest connected region of such cells (doorways
+        included), so any two samples for the same radius are joined by a path of that clearance; jittered
+        within its cell, so the clearance lookup of the point stays that of its cell.
+
+        Raises:
+            ValueError: when no cell has that much clearance.
+        """
+        key = round(float(radius), 6)
+        if key not in self._free_cells:
+            # Outside cells are occupied, so the free region never leaves the apartment.
+            labels, n = ndimage.label(self.clearance_map > radius)
+            inside = np.logical_or.reduce(room_masks(self.layout, self.occupancy))
+            if n == 0 or not np.any(inside & (labels > 0)):
+                raise ValueError(f"no free cell with clearance > {radius} m")
+            biggest = int(np.argmax(np.bincount(labels[inside].ravel(), minlength=n + 1)[1:])) + 1
+            self._free_cells[key] = np.argwhere(inside & (labels == biggest))
+        cells = self._free_cells[key]
+        cell = cells[int(rng.integers(len(cells)))]
+        jitter = rng.uniform(-0.49, 0.49, size=2) * self.occupancy.resolution
+        return self.occupancy.to_world(cell) + jitter

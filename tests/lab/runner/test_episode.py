@@ -1,0 +1,56 @@
+"""The closed loop: an easy episode succeeds, runs are deterministic, failures are recorded outcomes."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lab.runner.episode import run_episode
+from lab.types import Outcome
+from tests.lab.runner.conftest import make_cfg
+
+
+def test_easy_point_goal_episode_succeeds(easy_cfg):
+    rec = run_episode(easy_cfg, 0)
+    m = rec.metrics
+    assert rec.outcome == Outcome.SUCCESS, rec.reason
+    assert m["success"] == 1.0 and m["oracle_success"] == 1.0
+    assert m["navigation_error"] <= 1.0
+    assert 0.5 < m["spl"] <= 1.0
+    assert m["collisions"] == 0
+    assert m["track_rmse_pos"] < 0.10  # the robot follows its timed references to within 10 cm RMS
+    assert m["timing_fallbacks"] == 0
+    assert m["plans"] >= 2
+    ex = rec.arrays["executed"]
+    assert ex.shape[1] == 4 and len(ex) == len(rec.arrays["t"])
+
+
+def test_seeded_run_twice_is_identical(easy_cfg):
+    a, b = run_episode(easy_cfg, 0), run_episode(easy_cfg, 0)
+    assert a.outcome == b.outcome
+    assert np.array_equal(a.arrays["executed"], b.arrays["executed"])
+    assert np.array_equal(a.arrays["reference"], b.arrays["reference"])
+    timing_free = {k: v for k, v in a.metrics.items() if "time" not in k and "ms" not in k and "factor" not in k}
+    assert timing_free == {k: b.metrics[k] for k in timing_free}
+
+
+def test_blind_policy_failure_is_an_outcome():
+    cfg = make_cfg(policy={"type": "constant_velocity"}, runner={"max_time_s": 25, "stuck_time_s": 4})
+    rec = run_episode(cfg, 0)
+    assert rec.outcome in (Outcome.STUCK, Outcome.TIMEOUT, Outcome.COLLISION)
+    assert rec.metrics["success"] == 0.0 and rec.metrics["spl"] == 0.0
+    assert rec.reason
+
+
+def test_collision_ends_episode_when_asked():
+    cfg = make_cfg(policy={"type": "constant_velocity"}, runner={"max_time_s": 30, "end_on_collision": True})
+    rec = run_episode(cfg, 0)
+    assert rec.outcome in (Outcome.COLLISION, Outcome.STUCK)
+    if rec.outcome == Outcome.COLLISION:
+        assert rec.metrics["collisions"] >= 1
+
+
+def test_missing_object_is_a_setup_outcome():
+    cfg = make_cfg(task={"type": "object_goal", "target": "golden unicorn"})
+    rec = run_episode(cfg, 0)
+    assert rec.outcome == Outcome.SETUP_FAILED
+    assert "golden unicorn" in rec.reason
