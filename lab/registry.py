@@ -37,10 +37,9 @@ class Registry(Generic[T]):
         """Decorator registering ``obj`` under ``key``; a second, different object for a key is an error."""
 
         def deco(obj: T) -> T:
-            path = f"{obj.__module__}:{obj.__qualname__}"  # type: ignore[attr-defined]
             if key in self._objects and self._objects[key] is not obj:
                 raise DuplicateKeyError(f"{self.kind} '{key}' is already registered")
-            if key in self._lazy and self._lazy[key] != path:
+            if key in self._lazy and not _same_entry(self._lazy[key], obj):
                 raise DuplicateKeyError(f"{self.kind} '{key}' is already registered as {self._lazy[key]}")
             self._objects[key] = obj
             return obj
@@ -69,3 +68,11 @@ class Registry(Generic[T]):
 
     def __contains__(self, key: str) -> bool:
         return key in self._objects or key in self._lazy
+
+
+def _same_entry(entry_point: str, obj: object) -> bool:
+    """True when ``obj`` is what the lazy ``"module:attr"`` entry names: same name, defined in that module or in
+    a submodule of that package (a package re-exporting the class from its own module)."""
+    module, _, attr = entry_point.partition(":")
+    mod = getattr(obj, "__module__", "")
+    return getattr(obj, "__qualname__", None) == attr and (mod == module or mod.startswith(module + "."))

@@ -26,7 +26,11 @@ def linearize_depth(buffer: np.ndarray, near: float, far: float) -> np.ndarray:
 
 
 class RigRenderer:
-    """Renders every camera of a rig in one PyBullet client. Projection matrices are cached per camera."""
+    """Renders every camera of a rig in one PyBullet client. Projection matrices are cached per camera.
+
+    With ``use_egl`` the EGL plugin of the pybullet wheel renders on the GPU; where it cannot load (no EGL
+    device), rendering stays on TinyRenderer and ``renderer_name`` says so.
+    """
 
     def __init__(self, client: int, use_egl: bool = False) -> None:
         self.client = client
@@ -37,6 +41,10 @@ class RigRenderer:
             if self._egl_plugin >= 0:
                 self.renderer = p.ER_BULLET_HARDWARE_OPENGL
         self._projections: dict[Camera, list[float]] = {}
+
+    @property
+    def renderer_name(self) -> str:
+        return "egl" if self.renderer == p.ER_BULLET_HARDWARE_OPENGL else "tiny"
 
     def _projection(self, cam: Camera) -> list[float]:
         if cam not in self._projections:
@@ -72,13 +80,10 @@ class RigRenderer:
 
 def enable_egl(client: int) -> int:
     """Load PyBullet's EGL renderer plugin into ``client``; returns the plugin id, or -1 when unavailable."""
-    try:
-        import eglRenderer  # noqa: F401  (ships with the pybullet wheel)
-    except ImportError:
-        return -1
-    import pkgutil
+    import importlib.util
 
-    loader = pkgutil.get_loader("eglRenderer")
-    if loader is None:
+    # The plugin ships inside the pybullet wheel; importing it as a module fails, so only locate the file.
+    spec = importlib.util.find_spec("eglRenderer")
+    if spec is None or spec.origin is None:
         return -1
-    return p.loadPlugin(loader.get_filename(), "_eglRendererPlugin", physicsClientId=client)
+    return p.loadPlugin(spec.origin, "_eglRendererPlugin", physicsClientId=client)

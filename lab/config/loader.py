@@ -132,8 +132,12 @@ def _join(path: list[str]) -> str:
 
 
 def config_hash(cfg: ExperimentConfig) -> str:
-    """A short stable hash of the resolved config (output settings excluded), keying its results."""
-    data = cfg.model_dump(mode="json", exclude={"output"})
+    """A short stable hash of the resolved config, keying its results.
+
+    Output settings and the episode count are left out: neither changes what episode ``i`` does, so asking
+    for more episodes of the same experiment resumes it instead of starting over.
+    """
+    data = cfg.model_dump(mode="json", exclude={"output", "episodes"})
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
 
 

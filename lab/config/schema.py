@@ -55,6 +55,7 @@ class IndoorSceneConfig(Section):
     door_width: float = Field(1.0, ge=0.7, le=2.0, description="doorway width [m]")
     wall_height: PositiveFloat = 2.5
     resolution: float = Field(0.05, gt=0.01, le=0.2, description="occupancy grid cell [m]")
+    renderer: Literal["tiny", "egl"] = Field("tiny", description="TinyRenderer (CPU) or the EGL plugin (GPU)")
 
 
 class EmptySceneConfig(Section):
@@ -64,6 +65,7 @@ class EmptySceneConfig(Section):
     seed: int | None = None
     size: PositiveFloat = Field(20.0, description="side of the square floor [m]")
     resolution: float = Field(0.05, gt=0.01, le=0.5)
+    renderer: Literal["tiny", "egl"] = "tiny"
 
 
 SceneConfig = tagged(IndoorSceneConfig, EmptySceneConfig, default="indoor")
@@ -115,7 +117,7 @@ class UnicycleControllerConfig(Section):
     type: Literal["unicycle"] = "unicycle"
     rate_hz: float = Field(50.0, gt=0, le=1000)
     k_x: NonNegFloat = Field(3.0, description="along-track gain [1/s]")
-    k_y: NonNegFloat = Field(12.0, description="cross-track gain [1/m^2] (scaled by the reference speed)")
+    k_y: NonNegFloat = Field(25.0, description="cross-track gain [1/m^2] (scaled by the reference speed)")
     k_theta: NonNegFloat = Field(4.0, description="heading gain [1/s]")
 
 

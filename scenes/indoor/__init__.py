@@ -48,7 +48,7 @@ class IndoorScene(PyBulletScene):
 
     def __init__(self, cfg: IndoorSceneConfig, seed: int) -> None:
         seed = cfg.seed if cfg.seed is not None else seed
-        super().__init__(seed)
+        super().__init__(seed, use_egl=cfg.renderer == "egl")
         self.cfg = cfg
         try:
             self._build(cfg, np.random.default_rng(seed))

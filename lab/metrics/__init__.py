@@ -1,0 +1,1 @@
+"""Episode metrics: task, tracking and feasibility."""
