@@ -48,6 +48,14 @@ class Scene(Protocol):
         """True when a disc of ``radius`` [m] at ``xy`` touches no obstacle and lies inside the scene."""
         ...
 
+    def sample_free_point(self, rng: np.random.Generator, radius: float) -> np.ndarray:
+        """A random point ``(2,)`` [m] where a disc of ``radius`` fits."""
+        ...
+
+    def find_objects(self, query: str) -> list[SceneObject]:
+        """Objects matching a description such as ``"red chair"``."""
+        ...
+
     def in_collision(self, body_id: int) -> bool:
         """True when body ``body_id`` touches anything but the floor."""
         ...

@@ -80,6 +80,18 @@ class PyBulletScene:
             return False
         return bool(self.clearance(xy) > radius)
 
+    def sample_free_point(self, rng: np.random.Generator, radius: float) -> np.ndarray:
+        """A uniformly drawn cell centre [m] with clearance above ``radius`` [m]."""
+        free = np.argwhere(self.clearance_map > radius)
+        if len(free) == 0:
+            raise ValueError(f"no free cell with clearance > {radius} m")
+        return self.occupancy.to_world(free[int(rng.integers(len(free)))])
+
+    def find_objects(self, query: str) -> list[SceneObject]:
+        """Objects whose label or category equals ``query`` (scenes with a vocabulary override this)."""
+        q = query.strip().lower()
+        return [o for o in self.objects if q in (o.label, o.category)]
+
     # -- contacts
     def in_collision(self, body_id: int) -> bool:
         """True when ``body_id`` touches any body other than the floor."""

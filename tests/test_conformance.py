@@ -1,0 +1,106 @@
+"""Conformance of every registered component with its protocol (Gymnasium's ``check_env`` idea).
+
+A new scene, robot, controller, policy or task registered under a key is picked up here automatically.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import controllers
+import robots
+import scenes
+from lab import policies, tasks
+from lab.config.schema import (
+    CONTROLLER_SECTIONS,
+    EmptySceneConfig,
+    ExperimentConfig,
+    IndoorSceneConfig,
+    ObjectGoalTaskConfig,
+    PointGoalTaskConfig,
+)
+from lab.protocols import Controller, Embodiment, Policy, Scene
+from lab.types import Command, Family, Frame, Observation, Pose, RobotState, Waypoints
+
+SCENE_CONFIGS = {"indoor": IndoorSceneConfig(rooms=3), "empty": EmptySceneConfig(size=10.0)}
+TASK_CONFIGS = {"point_goal": PointGoalTaskConfig(), "object_goal": ObjectGoalTaskConfig()}
+
+
+def _section(union_field: str, key: str):
+    """The default config section of component ``key`` of an ExperimentConfig field."""
+    return ExperimentConfig.model_validate({union_field: {"type": key}}).model_dump()[union_field]
+
+
+def test_every_scene_key_has_a_conformance_config():
+    assert set(scenes.SCENES.keys()) == set(SCENE_CONFIGS)
+    assert set(tasks.TASKS.keys()) == set(TASK_CONFIGS)
+
+
+@pytest.mark.parametrize("key", scenes.SCENES.keys())
+def test_scene_conforms(key):
+    scene = scenes.make(SCENE_CONFIGS[key], 0)
+    try:
+        assert isinstance(scene, Scene)
+        grid = scene.occupancy
+        assert grid.occupied.dtype == bool and grid.resolution > 0
+        free = scene.sample_free_point(np.random.default_rng(0), 0.3)
+        assert scene.is_free(free, 0.3) and scene.clearance(free) > 0.3
+        from lab.types import Camera, Rig
+
+        frames = scene.render(Rig((Camera(width=32, height_px=24),)), Pose(*free))
+        assert len(frames) == 1 and isinstance(frames[0], Frame)
+        assert frames[0].rgb.shape == (24, 32, 3) and frames[0].rgb.dtype == np.uint8
+    finally:
+        scene.close()
+
+
+@pytest.mark.parametrize("key", robots.ROBOTS.keys())
+def test_robot_conforms(key):
+    scene = scenes.make(EmptySceneConfig(size=10.0), 0)
+    try:
+        robot = robots.make(ExperimentConfig.model_validate({"robot": {"type": key}}).robot, scene)
+        assert isinstance(robot, Embodiment)
+        assert isinstance(robot.family, Family) and robot.radius > 0 and len(robot.rig) >= 1
+        assert robot.default_controller in controllers.CONTROLLERS
+        robot.reset(Pose(1.0, -1.0, 0.0, 0.3))
+        s0 = robot.state()
+        assert isinstance(s0, RobotState)
+        assert math.hypot(s0.pose.x - 1.0, s0.pose.y + 1.0) < 0.01 and abs(s0.pose.yaw - 0.3) < 0.01
+        controller = controllers.make(CONTROLLER_SECTIONS[robot.default_controller]())
+        assert isinstance(controller, Controller)
+        from lab.testing import line
+
+        ref = line(1.0, 0.3, start=s0.pose)
+        for _ in range(25):
+            state = robot.state()
+            cmd = controller.command(state, ref.sample(state.t))
+            assert isinstance(cmd, Command)
+            robot.apply(cmd)
+            robot.advance(1.0 / controller.rate_hz)
+        assert robot.state().t == pytest.approx(0.5, abs=robot.physics_dt)
+        assert robot.state().pose.x > s0.pose.x  # it moved along the reference
+    finally:
+        scene.close()
+
+
+@pytest.mark.parametrize("key", policies.POLICIES.keys())
+def test_policy_conforms(key):
+    scene = scenes.make(IndoorSceneConfig(rooms=2, seed=4), 0)
+    try:
+        task = tasks.make(PointGoalTaskConfig(), scene, 0.25, np.random.default_rng(0))
+        pol = policies.make(ExperimentConfig.model_validate({"policy": {"type": key}}).policy, Family.INDOOR, 0)
+        assert isinstance(pol, Policy)
+        from lab.types import Camera, Rig
+
+        rig = Rig((Camera(width=32, height_px=32),))
+        pol.reset(task.instruction, rig, oracle=task.oracle())
+        obs = Observation(0.0, scene.render(rig, task.start), task.instruction, rig, task.start, Family.INDOOR)
+        wp = pol.act(obs)
+        assert isinstance(wp, Waypoints)
+        assert wp.points.shape == (8, 4) and np.isfinite(wp.points).all()
+        assert wp.origin == task.start and wp.valid == (True, True, False, True)
+    finally:
+        scene.close()
