@@ -3,11 +3,11 @@
 # robot's limits; the unicycle controller tracks it at 50 Hz on PyBullet physics.
 name: quickstart
 seed: 0
-episodes: 4
+episodes: 5
 scene:
   type: indoor
-  rooms: 4
-  size: [9.0, 7.0]
+  rooms: 5
+  size: [10.0, 8.0]
 robot:
   type: wheeled
 policy:

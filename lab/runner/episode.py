@@ -96,7 +96,7 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
     log_coll.append(False)
     task.update(state)
     reference = None
-    collisions, in_contact, fallbacks, stopped = 0, False, 0, False
+    collisions, in_contact, fallbacks, start_clipped, stopped = 0, False, 0, 0, False
     status_counts: dict[str, int] = {}
     plan_ms: list[float] = []
     render_s = 0.0
@@ -125,6 +125,7 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
             plan_ms.append(1e3 * (time.perf_counter() - t_plan))
             status_counts[reference.status] = status_counts.get(reference.status, 0) + 1
             fallbacks += int(reference.is_fallback)
+            start_clipped += int("start_velocity_clipped" in reference.flags)
         assert reference is not None  # step 0 always plans
         robot.apply(controller.command(state, reference.sample(state.t)))
         robot.advance(dt)
@@ -176,6 +177,7 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
         "track_max_pos": track.max_pos,
         "track_rmse_yaw": track.rmse_yaw,
         "timing_fallbacks": float(fallbacks),
+        "timing_start_clipped": float(start_clipped),  # plans that could not start at the current velocity
         "plans": float(len(rec.plans)),
         "plan_ms_median": float(np.median(plan_ms)) if plan_ms else 0.0,
         "sim_time": float(t[-1]),

@@ -97,3 +97,13 @@ def test_every_shipped_experiment_validates():
     for f in files:
         cfg = load_experiment(f)
         assert cfg.episodes >= 1, f
+
+
+def test_unwritable_output_is_one_line(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory")
+    exp = tmp_path / "e.yaml"
+    exp.write_text("name: e\n")
+    assert main(["run", str(exp), "--out", str(blocker / "runs"), "--quiet"]) == 1
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: ") and len(err.splitlines()) == 1

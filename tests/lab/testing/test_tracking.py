@@ -28,12 +28,12 @@ def robot():
 CASES = {
     # 3 m at 0.5 m/s: 5.3e-5 / 1.3e-4, 6.4e-6 / 1.0e-5
     "line": (lambda: line(3.0, 0.5), dict(rmse_pos=8e-5, max_pos=2e-4, rmse_yaw=1e-5, max_yaw=1.5e-5)),
-    # radius 1 m at 0.5 m/s, one lap: 5.7e-4 / 6.6e-4, 8.0e-4 / 9.6e-4
-    "circle": (lambda: circle(1.0, 0.5), dict(rmse_pos=8.6e-4, max_pos=1e-3, rmse_yaw=1.2e-3, max_yaw=1.45e-3)),
-    # 2 m long, 16 s per lap, peaks 0.56 m/s and 1.25 rad/s: 6.9e-4 / 1.0e-3, 7.0e-4 / 1.2e-3
+    # radius 1 m at 0.5 m/s, one lap: 3.0e-4 / 3.5e-4, 8.8e-4 / 1.05e-3
+    "circle": (lambda: circle(1.0, 0.5), dict(rmse_pos=4.5e-4, max_pos=5.3e-4, rmse_yaw=1.3e-3, max_yaw=1.6e-3)),
+    # 2 m long, 16 s per lap, peaks 0.56 m/s and 1.25 rad/s: 4.6e-4 / 7.2e-4, 9.2e-4 / 1.6e-3
     "figure_eight": (
         lambda: figure_eight(2.0, 16.0),
-        dict(rmse_pos=1.05e-3, max_pos=1.55e-3, rmse_yaw=1.05e-3, max_yaw=1.85e-3),
+        dict(rmse_pos=7e-4, max_pos=1.1e-3, rmse_yaw=1.4e-3, max_yaw=2.4e-3),
     ),
     # half a turn on the spot at 1 rad/s: 2.6e-5 / 3.5e-5, 2.3e-5 / 6.5e-5
     "turn": (lambda: turn(math.pi, 1.0), dict(rmse_pos=4e-5, max_pos=5.5e-5, rmse_yaw=3.5e-5, max_yaw=1e-4)),
