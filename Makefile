@@ -34,6 +34,7 @@ test-all: setup
 bench: setup
 	$(BIN)/navlab bench timing
 	$(BIN)/navlab bench loop
+	$(BIN)/navlab bench policy
 
 lint: setup
 	$(BIN)/ruff check .

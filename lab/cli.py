@@ -41,7 +41,7 @@ def _parser() -> argparse.ArgumentParser:
     val.add_argument("--print", dest="show", action="store_true", help="print the resolved config")
 
     bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
-    bench.add_argument("name", choices=["timing", "loop"])
+    bench.add_argument("name", choices=["timing", "loop", "policy"])
     bench.add_argument("--n", type=int, default=None, help="problem count (timing: plans; loop: episodes)")
     return parser
 
@@ -89,6 +89,10 @@ def _bench(name: str, n: int | None) -> int:
         from lab.bench import timing
 
         timing.main(**({"n": n} if n else {}))
+    elif name == "policy":
+        from lab.bench import policy
+
+        policy.main()
     else:
         from lab.bench import loop
 

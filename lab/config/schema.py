@@ -151,7 +151,26 @@ class RandomPolicyConfig(Section):
     forward_only: bool = True
 
 
-PolicyConfig = tagged(ExpertPolicyConfig, ConstantVelocityPolicyConfig, RandomPolicyConfig, default="expert")
+class NavFoMPolicyConfig(Section):
+    """The NavFoM model as a policy (``lab.navfom.policy``)."""
+
+    type: Literal["navfom"] = "navfom"
+    checkpoint: str | None = Field(None, description="directory made by NavFoM.save_pretrained; null: preset")
+    preset: Literal["tiny", "paper"] = Field("tiny", description="architecture when no checkpoint is given")
+    init_seed: int = Field(0, ge=0, description="weight init seed of a preset model")
+    budget: int = Field(2048, ge=66, le=1_000_000, description="BATS token budget B")
+    eps: float = Field(0.1, gt=0, lt=1, description="BATS probability floor")
+    bats_mode: Literal["deterministic", "bernoulli"] = "deterministic"
+    threads: int | None = Field(None, ge=1, le=256, description="torch CPU threads; null: torch's default")
+
+
+PolicyConfig = tagged(
+    ExpertPolicyConfig,
+    ConstantVelocityPolicyConfig,
+    RandomPolicyConfig,
+    NavFoMPolicyConfig,
+    default="expert",
+)
 
 # ---------------------------------------------------------------------------------------------- tasks
 
