@@ -7,9 +7,10 @@ Defaults are the values a user gets without writing them; ``navlab validate FILE
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, field_validator, model_validator
 
 PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNegFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
@@ -162,6 +163,13 @@ class NavFoMPolicyConfig(Section):
     eps: float = Field(0.1, gt=0, lt=1, description="BATS probability floor")
     bats_mode: Literal["deterministic", "bernoulli"] = "deterministic"
     threads: int | None = Field(None, ge=1, le=256, description="torch CPU threads; null: torch's default")
+
+    @field_validator("checkpoint")
+    @classmethod
+    def _checkpoint_exists(cls, value: str | None) -> str | None:
+        if value is not None and not (Path(value) / "navfom_config.json").is_file():
+            raise ValueError(f"no NavFoM checkpoint (navfom_config.json) in {value!r}")
+        return value
 
 
 PolicyConfig = tagged(

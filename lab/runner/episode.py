@@ -70,12 +70,12 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
     except TaskSetupError as exc:
         return EpisodeRecord(index, seed, Outcome.SETUP_FAILED, str(exc))
     controller = controllers.make(cfg.controller or default_controller_config(robot.default_controller))
-    policy = policies.make(cfg.policy, robot.family, seed)
     oracle = task.oracle()
     robot.reset(task.start)
     controller.reset()
     rec = EpisodeRecord(index, seed, Outcome.TIMEOUT, "", instruction=task.instruction)
     try:
+        policy = policies.make(cfg.policy, robot.family, seed)
         policy.reset(task.instruction, robot.rig, oracle=oracle)
     except PolicyError as exc:
         rec.outcome, rec.reason = Outcome.POLICY_ERROR, str(exc)

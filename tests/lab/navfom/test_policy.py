@@ -108,3 +108,23 @@ def test_frames_must_match_the_rig():
     with pytest.raises(PolicyError, match="1 frames for a rig of 2"):
         obs = _obs(_rig([0]), 0.0)
         pol.act(Observation(0.0, obs.frames, "go", _rig([0, 90]), Pose(), Family.INDOOR))
+
+
+def test_checkpoint_directory_drives_the_same_plans_as_the_model_it_saved(tmp_path):
+    from lab.navfom.model import NavFoM
+
+    NavFoM.from_preset("tiny", seed=3).save_pretrained(tmp_path / "ckpt")
+    rig = _rig([0, 90])
+    from_dir = _policy(checkpoint=str(tmp_path / "ckpt"))
+    from_preset = _policy(init_seed=3)
+    for pol in (from_dir, from_preset):
+        pol.reset("go", rig)
+    obs = _obs(rig, 0.0)
+    assert np.array_equal(from_dir.act(obs).points, from_preset.act(obs).points)
+
+
+def test_missing_checkpoint_is_a_config_error(tmp_path):
+    from lab.config import ConfigError, validate
+
+    with pytest.raises(ConfigError, match=r"policy\.checkpoint: no NavFoM checkpoint"):
+        validate({"policy": {"type": "navfom", "checkpoint": str(tmp_path)}})
