@@ -9,6 +9,8 @@ from lab.registry import Registry
 
 CONTROLLERS: Registry[Any] = Registry("controller")
 CONTROLLERS.register_lazy("unicycle", "controllers.unicycle:UnicycleController")
+CONTROLLERS.register_lazy("se3", "controllers.quadrotor:SE3Controller")
+CONTROLLERS.register_lazy("tvlqr", "controllers.quadrotor:TVLQRController")
 
 
 def make(cfg: Any) -> Controller:

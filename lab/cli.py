@@ -41,8 +41,11 @@ def _parser() -> argparse.ArgumentParser:
     val.add_argument("--print", dest="show", action="store_true", help="print the resolved config")
 
     bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
-    bench.add_argument("name", choices=["timing", "loop", "policy"])
-    bench.add_argument("--n", type=int, default=None, help="problem count (timing: plans; loop: episodes)")
+    bench.add_argument("name", choices=["timing", "loop", "policy", "track"])
+    bench.add_argument(
+        "--n", type=int, default=None, help="problem count (timing: plans; loop: episodes; track: random plans)"
+    )
+    bench.add_argument("--robot", choices=["uav", "wheeled"], default="uav", help="body of `bench track`")
     return parser
 
 
@@ -71,7 +74,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"results: {result.run_dir}")
             return 0
         if args.command == "bench":
-            return _bench(args.name, args.n)
+            return _bench(args.name, args.n, args.robot)
     except ConfigError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_USAGE
@@ -84,8 +87,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
-def _bench(name: str, n: int | None) -> int:
-    if name == "timing":
+def _bench(name: str, n: int | None, robot: str = "uav") -> int:
+    if name == "track":
+        from lab.bench import track
+
+        track.main(robot, **({"n": n} if n is not None else {}))
+    elif name == "timing":
         from lab.bench import timing
 
         timing.main(**({"n": n} if n else {}))

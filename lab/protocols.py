@@ -35,6 +35,8 @@ class Scene(Protocol):
     objects: tuple[SceneObject, ...]
     occupancy: OccupancyGrid
     rooms: tuple[Any, ...]  # room descriptions (name, bounds); empty for scenes without rooms
+    height_map: np.ndarray  # [m] top of whatever occupies each occupancy cell (0: open floor)
+    ceiling: float  # [m] highest altitude that may be flown
 
     def render(self, rig: Rig, pose: Pose) -> tuple[Frame, ...]:
         """One RGB-D frame per rig camera, seen from a body at ``pose``."""
@@ -42,6 +44,10 @@ class Scene(Protocol):
 
     def clearance(self, xy: np.ndarray) -> np.ndarray:
         """Distance [m] from points ``(..., 2)`` to the nearest obstacle footprint."""
+        ...
+
+    def obstacle_height(self, xy: np.ndarray, radius: float) -> float:
+        """Highest obstacle top [m] within ``radius`` [m] of ``xy`` (0 over open floor)."""
         ...
 
     def is_free(self, xy: np.ndarray, radius: float) -> bool:

@@ -9,6 +9,7 @@ from lab.registry import Registry
 
 ROBOTS: Registry[Any] = Registry("robot")
 ROBOTS.register_lazy("wheeled", "robots.wheeled:WheeledRobot")
+ROBOTS.register_lazy("uav", "robots.uav:UavRobot")
 
 
 def make(cfg: Any, scene: Scene) -> Embodiment:

@@ -10,6 +10,7 @@ from lab.registry import Registry
 SCENES: Registry[Any] = Registry("scene")
 SCENES.register_lazy("empty", "scenes.empty:EmptyScene")
 SCENES.register_lazy("indoor", "scenes.indoor:IndoorScene")
+SCENES.register_lazy("outdoor", "scenes.outdoor:OutdoorScene")
 
 
 def make(cfg: Any, seed: int) -> Scene:

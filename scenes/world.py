@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pybullet as p
 
@@ -9,6 +11,7 @@ from lab.types import Frame, OccupancyGrid, Pose, Rig, SceneObject
 from scenes.rendering import RigRenderer
 
 GRAVITY = 9.81  # [m/s^2]
+DEFAULT_CEILING = 10.0  # [m] highest altitude of a scene that sets none (the empty floor)
 
 
 def new_client(timestep: float = 1.0 / 240.0) -> int:
@@ -38,7 +41,10 @@ def add_floor(client: int, half_size: float, rgba: tuple[float, float, float, fl
 class PyBulletScene:
     """Shared behaviour of PyBullet scenes: rendering, clearance from the occupancy grid, contact tests.
 
-    Subclasses fill ``objects``, ``occupancy``, ``rooms`` and ``floor_id`` while building.
+    Subclasses fill ``objects``, ``occupancy``, ``rooms`` and ``floor_id`` while building, and may set
+    ``ceiling`` [m] (the highest altitude that may be flown or planned) and ``height_map`` (float32, the
+    occupancy grid's shape: the top height [m] of whatever covers each cell, 0 for open floor). A scene that
+    sets no height map gets its occupied cells at ``ceiling``: unknown obstacles cannot be flown over.
     """
 
     def __init__(self, seed: int, use_egl: bool = False) -> None:
@@ -49,6 +55,8 @@ class PyBulletScene:
         self.floor_id = -1
         self.occupancy: OccupancyGrid
         self._clearance: np.ndarray | None = None
+        self.ceiling = DEFAULT_CEILING
+        self._height_map: np.ndarray | None = None
         self._renderer = RigRenderer(self.client, use_egl)
 
     # -- rendering
@@ -86,6 +94,38 @@ class PyBulletScene:
         if len(free) == 0:
             raise ValueError(f"no free cell with clearance > {radius} m")
         return self.occupancy.to_world(free[int(rng.integers(len(free)))])
+
+    # -- heights (flying bodies)
+    @property
+    def height_map(self) -> np.ndarray:
+        """Top height [m] of whatever covers each occupancy cell (float32, ``occupancy.occupied``'s shape)."""
+        if self._height_map is None:
+            self._height_map = (self.occupancy.occupied * np.float32(self.ceiling)).astype(np.float32)
+        return self._height_map
+
+    @height_map.setter
+    def height_map(self, value: np.ndarray) -> None:
+        value = np.asarray(value, dtype=np.float32)
+        if value.shape != self.occupancy.occupied.shape:
+            raise ValueError(f"height_map shape {value.shape} != occupancy shape {self.occupancy.occupied.shape}")
+        value.setflags(write=False)
+        self._height_map = value
+
+    def obstacle_height(self, xy: np.ndarray, radius: float) -> float:
+        """Highest top [m] of the cells whose squares come within ``radius`` [m] of ``xy`` (0 over open floor
+        and outside the grid). A window of a few cells, no allocation beyond it: cheap at 100 Hz."""
+        grid, hm = self.occupancy, self.height_map
+        res, (ox, oy), (h, w) = grid.resolution, grid.origin, hm.shape
+        fx, fy, r = (float(xy[0]) - ox) / res, (float(xy[1]) - oy) / res, max(float(radius), 0.0) / res
+        j0, j1 = max(math.floor(fx - r), 0), min(math.floor(fx + r) + 1, w)
+        i0, i1 = max(math.floor(fy - r), 0), min(math.floor(fy + r) + 1, h)
+        if j0 >= j1 or i0 >= i1:
+            return 0.0
+        j, i = np.arange(j0, j1), np.arange(i0, i1)
+        gx = np.maximum(np.maximum(j - fx, fx - j - 1), 0.0)  # point to cell square, in cells
+        gy = np.maximum(np.maximum(i - fy, fy - i - 1), 0.0)
+        near = gy[:, None] ** 2 + gx[None, :] ** 2 <= r * r
+        return float(hm[i0:i1, j0:j1][near].max()) if near.any() else 0.0
 
     def find_objects(self, query: str) -> list[SceneObject]:
         """Objects whose label or category equals ``query`` (scenes with a vocabulary override this)."""

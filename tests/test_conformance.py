@@ -20,12 +20,18 @@ from lab.config.schema import (
     ExperimentConfig,
     IndoorSceneConfig,
     ObjectGoalTaskConfig,
+    OutdoorSceneConfig,
     PointGoalTaskConfig,
 )
 from lab.protocols import Controller, Embodiment, Policy, Scene
+from lab.tasks.base import BodySpec
 from lab.types import Command, Family, Frame, Observation, Pose, RobotState, Waypoints
 
-SCENE_CONFIGS = {"indoor": IndoorSceneConfig(rooms=3), "empty": EmptySceneConfig(size=10.0)}
+SCENE_CONFIGS = {
+    "indoor": IndoorSceneConfig(rooms=3),
+    "empty": EmptySceneConfig(size=10.0),
+    "outdoor": OutdoorSceneConfig(size=60.0, blocks=2, trees=5, landmarks=1),
+}
 TASK_CONFIGS = {"point_goal": PointGoalTaskConfig(), "object_goal": ObjectGoalTaskConfig()}
 
 
@@ -65,23 +71,32 @@ def test_robot_conforms(key):
         assert isinstance(robot, Embodiment)
         assert isinstance(robot.family, Family) and robot.radius > 0 and len(robot.rig) >= 1
         assert robot.default_controller in controllers.CONTROLLERS
-        robot.reset(Pose(1.0, -1.0, 0.0, 0.3))
+        z0 = 1.0 if robot.family is Family.UAV else 0.0  # flying bodies start in the air
+        robot.reset(Pose(1.0, -1.0, z0, 0.3))
         s0 = robot.state()
         assert isinstance(s0, RobotState)
         assert math.hypot(s0.pose.x - 1.0, s0.pose.y + 1.0) < 0.01 and abs(s0.pose.yaw - 0.3) < 0.01
+        assert abs(s0.pose.z - z0) < 0.01
         controller = controllers.make(CONTROLLER_SECTIONS[robot.default_controller]())
         assert isinstance(controller, Controller)
+        if hasattr(controller, "bind"):
+            controller.bind(robot)
         from lab.testing import line
 
         ref = line(1.0, 0.3, start=s0.pose)
-        for _ in range(25):
+        if hasattr(controller, "set_reference"):
+            controller.set_reference(ref)
+        for _ in range(round(1.0 * controller.rate_hz)):  # one second of closed loop
             state = robot.state()
             cmd = controller.command(state, ref.sample(state.t))
             assert isinstance(cmd, Command)
             robot.apply(cmd)
             robot.advance(1.0 / controller.rate_hz)
-        assert robot.state().t == pytest.approx(0.5, abs=robot.physics_dt)
-        assert robot.state().pose.x > s0.pose.x  # it moved along the reference
+        assert robot.state().t == pytest.approx(1.0, abs=robot.physics_dt)
+        moved = robot.state().pose.as_array()[:2] - s0.pose.as_array()[:2]
+        assert moved @ np.array([math.cos(0.3), math.sin(0.3)]) > 0.02  # it moved along the reference
+        if hasattr(robot, "failure"):
+            assert robot.failure() is None
     finally:
         scene.close()
 
@@ -90,7 +105,7 @@ def test_robot_conforms(key):
 def test_policy_conforms(key):
     scene = scenes.make(IndoorSceneConfig(rooms=2, seed=4), 0)
     try:
-        task = tasks.make(PointGoalTaskConfig(), scene, 0.25, np.random.default_rng(0))
+        task = tasks.make(PointGoalTaskConfig(), scene, BodySpec(0.25), np.random.default_rng(0))
         pol = policies.make(ExperimentConfig.model_validate({"policy": {"type": key}}).policy, Family.INDOOR, 0)
         assert isinstance(pol, Policy)
         from lab.types import Camera, Rig

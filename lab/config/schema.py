@@ -69,7 +69,23 @@ class EmptySceneConfig(Section):
     renderer: Literal["tiny", "egl"] = "tiny"
 
 
-SceneConfig = tagged(IndoorSceneConfig, EmptySceneConfig, default="indoor")
+class OutdoorSceneConfig(Section):
+    """A procedurally generated city district to fly in (``scenes.outdoor``)."""
+
+    type: Literal["outdoor"] = "outdoor"
+    seed: int | None = Field(None, description="scene seed; null: a new district per episode")
+    size: PositiveFloat = Field(100.0, description="side of the square district [m]")
+    blocks: int = Field(4, ge=1, le=10, description="city blocks per side")
+    street_width: float = Field(12.0, ge=4.0, le=40.0, description="[m]")
+    building_height: tuple[PositiveFloat, PositiveFloat] = Field((6.0, 30.0), description="min, max [m]")
+    trees: int = Field(40, ge=0, le=500)
+    landmarks: int = Field(4, ge=0, le=20, description="distinctly coloured named structures (towers, domes)")
+    ceiling: PositiveFloat = Field(40.0, description="highest altitude flown and planned [m]")
+    resolution: float = Field(0.5, gt=0.05, le=2.0, description="occupancy grid cell [m]")
+    renderer: Literal["tiny", "egl"] = "tiny"
+
+
+SceneConfig = tagged(IndoorSceneConfig, EmptySceneConfig, OutdoorSceneConfig, default="indoor")
 
 # ---------------------------------------------------------------------------------------------- robots
 
@@ -107,7 +123,36 @@ class WheeledRobotConfig(Section):
     cameras: list[CameraConfig] | None = Field(None, description="null: the default rig (1 front camera)")
 
 
-RobotConfig = tagged(WheeledRobotConfig, default="wheeled")
+class WindConfig(Section):
+    """Disturbances acting on a UAV: constant wind, Ornstein-Uhlenbeck gusts, linear drag."""
+
+    velocity: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="mean wind, world frame [m/s]")
+    gust_std: NonNegFloat = Field(0.0, description="gust speed standard deviation per axis [m/s]")
+    gust_tau: PositiveFloat = Field(2.0, description="gust correlation time [s]")
+    drag: NonNegFloat = Field(0.0, description="linear drag on the air-relative velocity [N s/m]")
+
+
+class UavRobotConfig(Section):
+    """A quadrotor with Drake's QuadrotorPlant dynamics (``robots.uav``); defaults are Drake's."""
+
+    type: Literal["uav"] = "uav"
+    mass: PositiveFloat = Field(0.775, description="[kg]")
+    arm_length: PositiveFloat = Field(0.15, description="rotor distance from the centre [m]")
+    inertia: tuple[PositiveFloat, PositiveFloat, PositiveFloat] = Field(
+        (0.0015, 0.0025, 0.0035), description="principal moments [kg m^2]"
+    )
+    k_f: PositiveFloat = Field(1.0, description="thrust coefficient (Drake's kF)")
+    k_m: PositiveFloat = Field(0.0245, description="moment coefficient (Drake's kM)")
+    thrust_to_weight: float = Field(2.5, gt=1.05, le=10.0, description="all rotors at full thrust / weight")
+    max_tilt_deg: float = Field(35.0, gt=5, lt=80, description="tilt the limits are derived for")
+    crash_tilt_deg: float = Field(80.0, gt=10, le=180, description="attitude beyond this is a crash")
+    physics_hz: float = Field(500.0, ge=50, le=5000, description="integration rate [Hz]")
+    wind: WindConfig = Field(default_factory=WindConfig)
+    limits: LimitsConfig | None = Field(None, description="null: derived from thrust-to-weight and tilt")
+    cameras: list[CameraConfig] | None = Field(None, description="null: front, left, right, rear")
+
+
+RobotConfig = tagged(WheeledRobotConfig, UavRobotConfig, default="wheeled")
 
 # ---------------------------------------------------------------------------------------------- controllers
 
@@ -122,7 +167,41 @@ class UnicycleControllerConfig(Section):
     k_theta: NonNegFloat = Field(4.0, description="heading gain [1/s]")
 
 
-CONTROLLER_SECTIONS: dict[str, type[Section]] = {"unicycle": UnicycleControllerConfig}
+class SE3ControllerConfig(Section):
+    """Lee-style geometric tracking on SE(3) for multirotors (``controllers.quadrotor``)."""
+
+    type: Literal["se3"] = "se3"
+    rate_hz: float = Field(100.0, gt=0, le=2000)
+    k_x: tuple[NonNegFloat, NonNegFloat, NonNegFloat] = Field((10.0, 10.0, 12.0), description="position [1/s^2]")
+    k_v: tuple[NonNegFloat, NonNegFloat, NonNegFloat] = Field((6.0, 6.0, 7.0), description="velocity [1/s]")
+    k_r: tuple[NonNegFloat, NonNegFloat, NonNegFloat] = Field(
+        (400.0, 400.0, 100.0), description="attitude, times the inertia [1/s^2]"
+    )
+    k_w: tuple[NonNegFloat, NonNegFloat, NonNegFloat] = Field(
+        (40.0, 40.0, 20.0), description="body rate, times the inertia [1/s]"
+    )
+    max_tilt_deg: float = Field(50.0, gt=5, lt=85, description="tilt the desired force is limited to")
+    min_thrust_fraction: float = Field(0.2, ge=0, lt=1, description="least vertical force, share of the weight")
+
+
+class TVLQRControllerConfig(Section):
+    """Drake's finite-horizon (time-varying) LQR around the timed reference (``controllers.quadrotor``)."""
+
+    type: Literal["tvlqr"] = "tvlqr"
+    rate_hz: float = Field(100.0, gt=0, le=2000)
+    q_position: PositiveFloat = 10.0
+    q_velocity: PositiveFloat = 1.0
+    q_attitude: PositiveFloat = 1.0
+    q_rate: PositiveFloat = 0.1
+    r_thrust: PositiveFloat = 0.1
+    max_tilt_deg: float = Field(60.0, gt=5, lt=85, description="tilt the nominal attitude is limited to")
+
+
+CONTROLLER_SECTIONS: dict[str, type[Section]] = {
+    "unicycle": UnicycleControllerConfig,
+    "se3": SE3ControllerConfig,
+    "tvlqr": TVLQRControllerConfig,
+}
 ControllerConfig = tagged(*CONTROLLER_SECTIONS.values(), default="unicycle")
 
 # ---------------------------------------------------------------------------------------------- policies
@@ -191,6 +270,9 @@ class PointGoalTaskConfig(Section):
     min_distance: NonNegFloat = Field(3.0, description="minimum geodesic start-goal distance [m]")
     max_distance: PositiveFloat = Field(30.0, description="maximum geodesic start-goal distance [m]")
     require_stop: bool = Field(True, description="success needs the policy's stop plan inside the radius")
+    altitude: tuple[NonNegFloat, NonNegFloat] | None = Field(
+        None, description="flying bodies: start and goal altitude band [m]; null: 1 m to min(ceiling - 0.6, 10) m"
+    )
 
     @model_validator(mode="after")
     def _distances(self) -> PointGoalTaskConfig:

@@ -39,9 +39,12 @@ class ExpertPolicy:
         assert self.oracle is not None, "reset() first"
         pose = observation.pose
         valid = VALID_DIMS[self.family]
-        path = self.oracle.path(pose.xy)
-        if len(path) <= 1 or self.oracle.at_goal(pose.xy):
+        here = pose.as_array()[:3] if valid[2] else pose.xy
+        path = self.oracle.path(here)
+        if len(path) <= 1 or self.oracle.at_goal(here):
             return Waypoints.stop(valid, pose, observation.t)
+        if path.shape[1] == 3:  # voxel paths: averaging would cut corners the voxel margin does not cover
+            return self._fly(path, observation)
         path = _smooth(path)
         s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
         ahead = np.interp(min(LOOKAHEAD, s[-1]), s, path[:, 0]), np.interp(min(LOOKAHEAD, s[-1]), s, path[:, 1])
@@ -63,6 +66,40 @@ class ExpertPolicy:
         world = np.stack([xs, ys, np.full_like(xs, pose.z), np.unwrap(np.concatenate([[pose.yaw], yaw]))[1:]], axis=1)
         return Waypoints(pose.to_body(world), valid, pose, observation.t)
 
+    def _fly(self, path: np.ndarray, observation: Observation) -> Waypoints:
+        """A flying body: waypoints along the 3-D path at the spacing, heading along the horizontal motion."""
+        pose = observation.pose
+        path = _cut_back_step(path)
+        s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
+        targets = np.minimum(np.arange(1, NUM_WAYPOINTS + 1) * self.spacing, s[-1])
+        pts = np.stack([np.interp(targets, s, path[:, i]) for i in range(3)], axis=1)
+        prev = np.vstack([pose.as_array()[None, :3], pts[:-1]])
+        step = pts[:, :2] - prev[:, :2]
+        yaw = np.arctan2(step[:, 1], step[:, 0])
+        # Climbing or hovering in place: keep the last horizontal heading rather than a meaningless one.
+        heading = pose.yaw
+        for i in range(NUM_WAYPOINTS):
+            heading = yaw[i] if np.hypot(*step[i]) > 0.05 * self.spacing else heading
+            yaw[i] = heading
+        world = np.column_stack([pts, np.unwrap(np.concatenate([[pose.yaw], yaw]))[1:]])
+        return Waypoints(pose.to_body(world), VALID_DIMS[self.family], pose, observation.t)
+
+
+def _cut_back_step(path: np.ndarray, lookahead: int = 4) -> np.ndarray:
+    """Join the start straight to the path point (among the first few) that leaves the least to go.
+
+    A path from a point inside a voxel first steps to that voxel's centre, which may lie behind the body;
+    following it would turn the body round at every replan.
+    """
+    if len(path) <= 2:
+        return path
+    seg = np.linalg.norm(np.diff(path, axis=0), axis=1)
+    remaining = np.concatenate([np.cumsum(seg[::-1])[::-1], [0.0]])  # path length from each point to the end
+    k = np.arange(1, min(lookahead, len(path) - 1) + 1)
+    cost = np.linalg.norm(path[k] - path[0], axis=1) + remaining[k]
+    j = int(k[np.argmin(cost)])
+    return np.vstack([path[:1], path[j:]])
+
 
 def _smooth(path: np.ndarray, window: int = 5) -> np.ndarray:
     """Moving average over grid-path points (endpoints kept) to remove the 8-connected staircase."""
@@ -71,6 +108,6 @@ def _smooth(path: np.ndarray, window: int = 5) -> np.ndarray:
     kernel = np.ones(window) / window
     pad = window // 2
     padded = np.pad(path, ((pad, pad), (0, 0)), mode="edge")
-    out = np.stack([np.convolve(padded[:, i], kernel, mode="valid") for i in range(2)], axis=1)
+    out = np.stack([np.convolve(padded[:, i], kernel, mode="valid") for i in range(path.shape[1])], axis=1)
     out[0], out[-1] = path[0], path[-1]
     return out

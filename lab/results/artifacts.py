@@ -35,7 +35,7 @@ def plot_topdown(rec: EpisodeRecord, path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.patches import Rectangle
+    from matplotlib.patches import Circle, Rectangle
 
     info = rec.scene_info
     grid = info["occupancy"]
@@ -58,12 +58,15 @@ def plot_topdown(rec: EpisodeRecord, path: Path) -> None:
         )
         ax.add_patch(rect)
         ax.annotate(obj.label, obj.position[:2], fontsize=5, ha="center", va="bottom", color="#333333")
-    if "goal_distance" in info:  # the true success region: geodesic distance to the target <= radius
+    if info.get("goal_distance") is None:  # a 3-D goal: its success sphere seen from above
+        for g in info["goal_points"]:
+            ax.add_patch(Circle(g[:2], info["success_radius"], fill=False, ls="--", ec="#2ca02c", lw=1.0))
+    else:  # the true success region: geodesic distance to the target <= radius
         xs, ys = grid.cell_centres()
         dist = np.where(np.isfinite(info["goal_distance"]), info["goal_distance"], 1e6)
         ax.contour(xs, ys, dist, levels=[info["success_radius"]], colors="#2ca02c", linestyles="--", linewidths=1.0)
     for g in info["goal_points"]:
-        ax.plot(*g, marker="*", color="#2ca02c", ms=12)
+        ax.plot(g[0], g[1], marker="*", color="#2ca02c", ms=12)
     sp = info["shortest_path"]
     ax.plot(sp[:, 0], sp[:, 1], ":", color="#2ca02c", lw=1.2, label="shortest path")
     for plan in rec.plans:

@@ -21,7 +21,7 @@ from lab.config.schema import CONTROLLER_SECTIONS, ExperimentConfig
 from lab.metrics.navigation import ndtw, path_length, spl
 from lab.metrics.tracking import tracking_metrics
 from lab.policies.base import PolicyError
-from lab.tasks.base import TaskSetupError
+from lab.tasks.base import BodySpec, TaskSetupError
 from lab.timing import parameterize
 from lab.types import ALPHA_TASK, VALID_DIMS, Observation, Outcome, RobotState
 
@@ -66,10 +66,12 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
     wall_start = time.perf_counter()
     robot = robots.make(cfg.robot, scene)
     try:
-        task = tasks.make(cfg.task, scene, robot.radius, np.random.default_rng([seed, 1]))
+        task = tasks.make(cfg.task, scene, BodySpec.of(robot), np.random.default_rng([seed, 1]))
     except TaskSetupError as exc:
         return EpisodeRecord(index, seed, Outcome.SETUP_FAILED, str(exc))
     controller = controllers.make(cfg.controller or default_controller_config(robot.default_controller))
+    if hasattr(controller, "bind"):  # model-based controllers (SE(3), TVLQR) need the body's parameters
+        controller.bind(robot)
     oracle = task.oracle()
     robot.reset(task.start)
     controller.reset()
@@ -116,7 +118,7 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
             rec.plans.append(plan.world())
             if plan.is_stop():
                 stopped = True
-                inside = task.in_goal(state.pose.xy)
+                inside = task.in_goal(task.where(state.pose))
                 rec.outcome = Outcome.SUCCESS if inside else Outcome.STOPPED_OUTSIDE
                 rec.reason = "stop plan inside the goal" if inside else "stop plan outside the goal"
                 break
@@ -124,6 +126,8 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
             reference = parameterize(plan, state, robot.limits, cfg.timing, max_reach=max_reach)
             plan_ms.append(1e3 * (time.perf_counter() - t_plan))
             status_counts[reference.status] = status_counts.get(reference.status, 0) + 1
+            if hasattr(controller, "set_reference"):  # controllers that plan over the whole reference
+                controller.set_reference(reference)
             fallbacks += int(reference.is_fallback)
             start_clipped += int("start_velocity_clipped" in reference.flags)
         assert reference is not None  # step 0 always plans
@@ -140,14 +144,18 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
         ref_now = reference.sample(state.t)
         log_ref.append(np.array([*ref_now.position, ref_now.yaw]))
         log_coll.append(touching)
+        failure = robot.failure() if hasattr(robot, "failure") else None
+        if failure is not None:  # the body's own verdict: crashed (UAV), fell (legged)
+            rec.outcome, rec.reason = failure
+            break
         if touching and cfg.runner.end_on_collision:
             rec.outcome, rec.reason = Outcome.COLLISION, f"collision at t = {state.t:.2f} s"
             break
-        if not task.require_stop and task.in_goal(state.pose.xy):
+        if not task.require_stop and task.in_goal(task.where(state.pose)):
             rec.outcome, rec.reason = Outcome.SUCCESS, "entered the goal region"
             break
         if len(log_exec) > stuck_steps:
-            moved = float(np.hypot(*(log_exec[-1][:2] - log_exec[-1 - stuck_steps][:2])))
+            moved = float(np.linalg.norm(log_exec[-1][: task.dims] - log_exec[-1 - stuck_steps][: task.dims]))
             if moved < cfg.runner.stuck_distance:
                 rec.outcome = Outcome.STUCK
                 rec.reason = f"moved {moved:.2f} m in the last {cfg.runner.stuck_time_s:g} s"
@@ -160,15 +168,16 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
     executed, ref = np.asarray(log_exec), np.asarray(log_ref)
     track = tracking_metrics(executed[1:], ref[1:], planar=not VALID_DIMS[robot.family][2])
     success = rec.outcome == Outcome.SUCCESS
-    walked = path_length(executed[:, :2])
-    shortest = oracle.shortest_path_length(task.start.xy)
-    final_xy = executed[-1, :2]
+    dims = task.dims
+    walked = path_length(executed[:, :dims])
+    start = task.where(task.start)
+    shortest = oracle.shortest_path_length(start)
     rec.metrics = {
         "success": float(success),
         "oracle_success": float(task.min_distance_seen <= task.success_radius),
         "spl": spl(success, shortest, walked),
-        "navigation_error": task.distance_to_goal(final_xy),
-        "ndtw": ndtw(oracle.shortest_path(task.start.xy), executed[:, :2]),
+        "navigation_error": task.distance_to_goal(executed[-1, :dims]),
+        "ndtw": ndtw(oracle.shortest_path(start), executed[:, :dims]),
         "path_length": walked,
         "shortest_path": shortest,
         "collisions": float(collisions),
@@ -192,8 +201,8 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
         "objects": scene.objects,
         "goal_points": task.goal_points(),
         "success_radius": task.success_radius,
-        "goal_distance": oracle.target.distance,
-        "shortest_path": oracle.shortest_path(task.start.xy),
+        "goal_distance": oracle.target.distance if hasattr(oracle, "target") else None,  # 2-D field only
+        "shortest_path": oracle.shortest_path(start),
         "start": task.start,
         "timing_status": status_counts,
     }

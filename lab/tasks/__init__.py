@@ -13,6 +13,6 @@ TASKS.register_lazy("point_goal", "lab.tasks.point_goal:PointGoalTask")
 TASKS.register_lazy("object_goal", "lab.tasks.object_goal:ObjectGoalTask")
 
 
-def make(cfg: Any, scene: Any, robot_radius: float, rng: np.random.Generator) -> Any:
-    """Build the task of config section ``cfg`` in ``scene`` for a body of ``robot_radius`` [m]."""
-    return TASKS.get(cfg.type)(cfg, scene, robot_radius, rng)
+def make(cfg: Any, scene: Any, body: Any, rng: np.random.Generator) -> Any:
+    """Build the task of config section ``cfg`` in ``scene`` for ``body`` (a :class:`lab.tasks.base.BodySpec`)."""
+    return TASKS.get(cfg.type)(cfg, scene, body, rng)

@@ -3,11 +3,30 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from lab.planning import GoalOracle
-from lab.types import Pose, RobotState
+from lab.types import VALID_DIMS, Family, Pose, RobotState
+
+
+@dataclass(frozen=True)
+class BodySpec:
+    """What a task needs to know of the body: its clearance radius [m] and its family (a UAV's goals and
+    distances are 3-D)."""
+
+    radius: float
+    family: Family = Family.INDOOR
+
+    @classmethod
+    def of(cls, robot) -> BodySpec:
+        return cls(float(robot.radius), robot.family)
+
+    @property
+    def dims(self) -> int:
+        """2 for ground bodies (x, y), 3 for bodies that fly (x, y, z)."""
+        return 3 if VALID_DIMS[self.family][2] else 2
 
 
 class TaskSetupError(RuntimeError):
@@ -27,8 +46,9 @@ class GoalTask:
     instruction: str
     start: Pose
 
-    def __init__(self, success_radius: float, require_stop: bool) -> None:
+    def __init__(self, success_radius: float, require_stop: bool, dims: int = 2) -> None:
         self.success_radius = success_radius
+        self.dims = dims
         self.require_stop = require_stop
         self._oracle: GoalOracle | None = None
         self.min_distance_seen = math.inf
@@ -38,16 +58,20 @@ class GoalTask:
         assert self._oracle is not None, "task not set up"
         return self._oracle
 
-    def distance_to_goal(self, xy: np.ndarray) -> float:
-        """Geodesic distance [m] to the target."""
-        return self.oracle().distance(xy)
+    def where(self, pose: Pose) -> np.ndarray:
+        """The part of a pose the task measures: ``(x, y)``, or ``(x, y, z)`` for a flying body."""
+        return pose.as_array()[: self.dims]
 
-    def in_goal(self, xy: np.ndarray) -> bool:
-        return self.oracle().in_goal(xy)
+    def distance_to_goal(self, point: np.ndarray) -> float:
+        """Geodesic distance [m] from ``point`` (see :meth:`where`) to the target."""
+        return self.oracle().distance(point)
+
+    def in_goal(self, point: np.ndarray) -> bool:
+        return self.oracle().in_goal(point)
 
     def update(self, state: RobotState) -> None:
         """Per control step: remember the closest approach (oracle success)."""
-        self.min_distance_seen = min(self.min_distance_seen, self.distance_to_goal(state.pose.xy))
+        self.min_distance_seen = min(self.min_distance_seen, self.distance_to_goal(self.where(state.pose)))
 
     def _sample_start(
         self, scene, robot_radius: float, rng: np.random.Generator, min_d: float, max_d: float, tries: int = 300

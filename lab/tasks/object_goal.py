@@ -7,7 +7,7 @@ import numpy as np
 from lab.config.schema import ObjectGoalTaskConfig
 from lab.planning import GoalOracle
 from lab.tasks import TASKS
-from lab.tasks.base import GoalTask, TaskSetupError
+from lab.tasks.base import BodySpec, GoalTask, TaskSetupError
 from lab.types import SceneObject
 
 
@@ -15,8 +15,9 @@ from lab.types import SceneObject
 class ObjectGoalTask(GoalTask):
     """Go to any object matching the target label; the goal region surrounds all of them."""
 
-    def __init__(self, cfg: ObjectGoalTaskConfig, scene, robot_radius: float, rng: np.random.Generator) -> None:
+    def __init__(self, cfg: ObjectGoalTaskConfig, scene, body: BodySpec, rng: np.random.Generator) -> None:
         super().__init__(cfg.success_radius, cfg.require_stop)
+        robot_radius = body.radius
         if cfg.target is not None:
             candidates = list(scene.find_objects(cfg.target))
             if not candidates:

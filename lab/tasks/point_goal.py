@@ -9,15 +9,24 @@ import numpy as np
 from lab.config.schema import PointGoalTaskConfig
 from lab.planning import GoalOracle
 from lab.tasks import TASKS
-from lab.tasks.base import GoalTask, TaskSetupError
+from lab.tasks.base import BodySpec, GoalTask, TaskSetupError
 
 
 @TASKS.register("point_goal")
 class PointGoalTask(GoalTask):
     """Go to a free point; success within ``success_radius`` [m] of it, geodesically."""
 
-    def __init__(self, cfg: PointGoalTaskConfig, scene, robot_radius: float, rng: np.random.Generator) -> None:
-        super().__init__(cfg.success_radius, cfg.require_stop)
+    def __init__(self, cfg: PointGoalTaskConfig, scene, body: BodySpec, rng: np.random.Generator) -> None:
+        super().__init__(cfg.success_radius, cfg.require_stop, body.dims)
+        if body.dims == 3:
+            from lab.tasks.aerial import sample_aerial_episode
+
+            self._oracle, self.start, self.goal = sample_aerial_episode(cfg, scene, body, rng)
+            fwd, left = _in_start_frame(self.start, self.goal)
+            up = self.goal[2] - self.start.z
+            self.instruction = f"fly to the point {fwd:.1f} m ahead, {left:.1f} m to the left and {up:.1f} m up"
+            return
+        robot_radius = body.radius
         grid = scene.occupancy
         for _ in range(50):
             goal = scene.sample_free_point(rng, robot_radius + 0.1)
@@ -32,13 +41,18 @@ class PointGoalTask(GoalTask):
         else:
             raise TaskSetupError(f"no point goal pair {cfg.min_distance}-{cfg.max_distance} m in scene {scene.seed}")
         self.goal = goal
-        dx, dy = goal[0] - self.start.x, goal[1] - self.start.y
-        c, s = math.cos(self.start.yaw), math.sin(self.start.yaw)
-        fwd, left = c * dx + s * dy, -s * dx + c * dy
+        fwd, left = _in_start_frame(self.start, goal)
         self.instruction = f"go to the point {fwd:.1f} m ahead and {left:.1f} m to the left"
 
     def goal_points(self) -> np.ndarray:
-        return np.asarray(self.goal, dtype=float)[None, :]
+        return np.asarray(self.goal, dtype=float)[None, :2]
+
+
+def _in_start_frame(start, goal: np.ndarray) -> tuple[float, float]:
+    """Forward and left offsets [m] of ``goal`` seen from the start pose."""
+    dx, dy = goal[0] - start.x, goal[1] - start.y
+    c, s = math.cos(start.yaw), math.sin(start.yaw)
+    return c * dx + s * dy, -s * dx + c * dy
 
 
 def _disc_cells(grid, centre: np.ndarray, radius: float) -> np.ndarray:

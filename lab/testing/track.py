@@ -11,7 +11,7 @@ import numpy as np
 from lab.metrics.tracking import TrackingMetrics, tracking_metrics
 from lab.protocols import Controller, Embodiment
 from lab.timing.reference import TimedReference
-from lab.types import Pose, TwistCommand
+from lab.types import Family, Pose, TwistCommand
 
 
 @dataclass(frozen=True)
@@ -86,6 +86,12 @@ def track(
     q0 = reference.q[0]
     robot.reset(Pose(float(q0[0]), float(q0[1]), float(q0[2]), float(q0[3])))
     controller.reset()
+    # The runner's conventions: a controller that needs the body's parameters has ``bind(robot)``, one that
+    # plans along the whole reference (TVLQR) has ``set_reference(reference)``.
+    if hasattr(controller, "bind"):
+        controller.bind(robot)
+    if hasattr(controller, "set_reference"):
+        controller.set_reference(reference)
     times, executed, wanted, commands = [], [], [], []
     wall = time.perf_counter()
     for k in range(steps + 1):
@@ -104,7 +110,7 @@ def track(
     ex, ref = np.array(executed), np.array(wanted)
     ex[:, 3] = np.unwrap(ex[:, 3])
     return TrackReport(
-        metrics=tracking_metrics(ex, ref, planar=not _is_3d(reference)),
+        metrics=tracking_metrics(ex, ref, planar=not (_is_3d(reference) or robot.family == Family.UAV)),
         t=np.array(times),
         executed=ex,
         reference=ref,
@@ -115,5 +121,5 @@ def track(
 
 
 def _is_3d(reference: TimedReference) -> bool:
-    """A reference that leaves its start height is judged in 3-D (UAVs); ground ones in the plane."""
+    """A reference that leaves its start height is judged in 3-D; ground ones in the plane (UAVs always 3-D)."""
     return bool(np.ptp(reference.q[:, 2]) > 1e-9)

@@ -21,12 +21,22 @@ from lab.types import OccupancyGrid, SceneObject
 from scenes import SCENES
 from scenes.indoor.build import FLOOR_RGBA, build_furniture, build_walls
 from scenes.indoor.layout import Door, Layout, Room, generate_layout
-from scenes.indoor.occupancy import layout_occupancy, room_masks
+from scenes.indoor.occupancy import layout_occupancy, pad_for, rect_window, room_masks
 from scenes.indoor.placement import place_furniture
 from scenes.indoor.query import parse
 from scenes.world import PyBulletScene, add_floor
 
 __all__ = ["Door", "IndoorScene", "Layout", "Room"]
+
+
+def _height_map(walls: OccupancyGrid, objects: tuple[SceneObject, ...], wall_height: float) -> np.ndarray:
+    """Wall height over walls and outside, each piece's top (centre z + half height) over its footprint [m]."""
+    hm = walls.occupied * np.float32(wall_height)
+    for o in objects:
+        window, mask = rect_window(walls, o.position[:2], o.half_extents[:2], o.yaw, pad_for(walls.resolution))
+        top = np.float32(o.position[2] + o.half_extents[2])
+        hm[window] = np.where(mask, np.maximum(hm[window], top), hm[window])
+    return hm
 
 
 # Defined here, not in a submodule: the registry's lazy entry is "scenes.indoor:IndoorScene" and register()
@@ -43,6 +53,8 @@ class IndoorScene(PyBulletScene):
         doors: the doorways.
         objects: the furniture as scene objects.
         occupancy: walls, outside and furniture footprints at ``cfg.resolution`` [m].
+        height_map: per occupancy cell, the wall height over walls and outside, a piece's top over its
+            footprint, 0 on open floor [m]; ``ceiling`` is the wall height.
         wall_ids: the PyBullet bodies holding the walls (16 pieces per body).
     """
 
@@ -70,6 +82,8 @@ class IndoorScene(PyBulletScene):
         self.floor_id = add_floor(self.client, half, FLOOR_RGBA)
         self.wall_ids: tuple[int, ...] = build_walls(self.client, self.layout, cfg.wall_height)
         self.objects: tuple[SceneObject, ...] = build_furniture(self.client, placements)
+        self.ceiling = cfg.wall_height  # rooms have ceilings: nothing flies above the walls
+        self.height_map = _height_map(walls, self.objects, cfg.wall_height)
 
     def room_at(self, xy: np.ndarray) -> Room | None:
         """The room whose bounds (to the wall centre lines) contain ``xy`` [m], or None outside the apartment."""

@@ -54,3 +54,30 @@ def test_missing_object_is_a_setup_outcome():
     rec = run_episode(cfg, 0)
     assert rec.outcome == Outcome.SETUP_FAILED
     assert "golden unicorn" in rec.reason
+
+
+def test_uav_flies_to_an_indoor_point():
+    cfg = make_cfg(
+        robot={"type": "uav"},
+        policy={"type": "expert", "spacing": 0.4},
+        task={"type": "point_goal", "min_distance": 2.5, "max_distance": 6.0, "altitude": [1.0, 1.6]},
+    )
+    rec = run_episode(cfg, 0)
+    assert rec.outcome == Outcome.SUCCESS, rec.reason
+    assert rec.arrays["executed"].shape[1] == 4
+    assert rec.metrics["navigation_error"] <= 1.0
+    assert rec.metrics["track_rmse_pos"] < 0.15  # 3-D tracking error of the SE(3) controller
+    assert np.all(rec.arrays["executed"][:, 2] > 0.5)  # it never came down
+
+
+def test_uav_flying_blind_into_a_wall_crashes():
+    cfg = make_cfg(
+        robot={"type": "uav"},
+        policy={"type": "constant_velocity", "spacing": 1.0},
+        task={"type": "point_goal", "min_distance": 2.5, "max_distance": 6.0, "altitude": [1.0, 1.6]},
+        runner={"max_time_s": 30},
+    )
+    rec = run_episode(cfg, 0)
+    assert rec.outcome == Outcome.CRASHED, (rec.outcome, rec.reason)
+    assert rec.reason
+    assert rec.metrics["success"] == 0.0

@@ -10,9 +10,9 @@ import pytest
 import scenes
 from lab import tasks
 from lab.config.schema import IndoorSceneConfig, ObjectGoalTaskConfig, PointGoalTaskConfig
-from lab.tasks.base import TaskSetupError
+from lab.tasks.base import BodySpec, TaskSetupError
 
-RADIUS = 0.25  # [m] a wheeled-robot-sized disc
+RADIUS = BodySpec(0.25)  # a wheeled-robot-sized disc
 
 
 @pytest.fixture(scope="module")

@@ -1,0 +1,114 @@
+"""A procedurally generated city district in PyBullet, to fly in: a street grid, buildings, trees, landmarks.
+
+World coordinates: the district of ``cfg.size`` [m] square is centred on the world origin; ``cfg.blocks`` x
+``cfg.blocks`` blocks sit centred in their pitch (``size / blocks``), so streets between blocks are
+``cfg.street_width`` wide and the ring road along the edge half that. The ground's top face is z = 0 (it
+reaches 40 m beyond the district); the occupancy grid covers exactly the district square. Block ``"block c-r"``
+is column ``c`` (from the west), row ``r`` (from the south), both from 1. Everything follows from
+``numpy.random.default_rng(seed)``: the same seed gives the same blocks, objects (names, poses, colours,
+extents, body ids), occupancy grid and height map, bit for bit.
+
+Modules: ``plan`` (Area, Piece, District, the street grid), ``landmarks`` (catalogue), ``generate`` (drawing a
+district), ``raster`` (occupancy, height map, masks), ``build`` (PyBullet bodies), ``query`` (naming objects).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+from lab.config.schema import OutdoorSceneConfig
+from lab.types import SceneObject
+from scenes import SCENES
+from scenes.outdoor.build import build_ground, build_pieces
+from scenes.outdoor.generate import generate_district
+from scenes.outdoor.plan import Area, District, Piece
+from scenes.outdoor.query import match
+from scenes.outdoor.raster import area_masks, rasterise, street_mask
+from scenes.world import PyBulletScene
+
+__all__ = ["Area", "District", "OutdoorScene", "Piece"]
+
+
+# Defined here, not in a submodule: the registry's lazy entry is "scenes.outdoor:OutdoorScene".
+@SCENES.register("outdoor")
+class OutdoorScene(PyBulletScene):
+    """A city district of ``cfg.blocks`` squared blocks: building blocks of 1 to 4 buildings, a park, and
+    plazas with ``cfg.landmarks`` landmarks; ``cfg.trees`` trees on sidewalks and in parks (fewer only where no
+    spot is left; see :mod:`scenes.outdoor.generate`).
+
+    Attributes:
+        district: the generated plan (areas and pieces).
+        rooms: the blocks (:class:`Area`: name, kind "block" / "park" / "plaza", bounds), row by row from the
+            south-west.
+        objects: buildings, landmarks and trees as scene objects; ``room`` holds the block's name.
+        occupancy: footprints grown by 0.5 m, at ``cfg.resolution`` [m].
+        height_map: top [m] of whatever stands on each cell (exact footprints), 0 on streets and open ground.
+        ceiling: ``cfg.ceiling`` [m].
+        streets: mask of the cells wholly on streets (their squares overlap no block).
+    """
+
+    def __init__(self, cfg: OutdoorSceneConfig, seed: int) -> None:
+        seed = cfg.seed if cfg.seed is not None else seed
+        super().__init__(seed, use_egl=cfg.renderer == "egl")
+        self.cfg = cfg
+        try:
+            self._build(cfg, np.random.default_rng(seed))
+        except BaseException:
+            self.close()  # a failed build must not leak its physics client
+            raise
+        self._free_cells: dict[float, np.ndarray] = {}
+
+    def _build(self, cfg: OutdoorSceneConfig, rng: np.random.Generator) -> None:
+        self.district: District = generate_district(rng, cfg)
+        self.rooms: tuple[Area, ...] = self.district.areas
+        self.occupancy, height_map = rasterise(self.district, cfg.resolution)
+        self.ceiling = cfg.ceiling
+        self.height_map = height_map
+        self.streets = street_mask(self.district, self.occupancy)
+        self.streets.setflags(write=False)
+        self.floor_id = build_ground(self.client, self.district)
+        self.objects: tuple[SceneObject, ...] = build_pieces(self.client, self.district)
+
+    def area_at(self, xy: np.ndarray) -> Area | None:
+        """The block whose kerb contains ``xy`` [m], or None on a street."""
+        return next((a for a in self.rooms if a.contains(np.asarray(xy, dtype=float))), None)
+
+    def find_objects(self, query: str) -> list[SceneObject]:
+        """Objects a phrase names, case-insensitively, with plurals and synonyms: "red tower", "towers", "dome",
+        "tall building", "skyscraper", "water tank", "the tallest building"; see :mod:`scenes.outdoor.query`."""
+        return match(self.objects, query, self.cfg.building_height)
+
+    def labels(self) -> list[str]:
+        """Distinct "colour category" labels of the scene's objects, sorted."""
+        return sorted({o.label for o in self.objects})
+
+    def sample_free_point(self, rng: np.random.Generator, radius: float) -> np.ndarray:
+        """A point ``(2,)`` [m] on a street, a park or a plaza, at least ``radius`` [m] inside the district,
+        whose clearance exceeds ``radius`` [m].
+
+        Drawn uniformly over such cells of the biggest connected region of clearance above ``radius`` (so any
+        two samples for one radius are joined at that clearance), jittered within its cell.
+
+        Raises:
+            ValueError: when no such cell exists.
+        """
+        key = round(float(radius), 6)
+        if key not in self._free_cells:
+            labels, n = ndimage.label(self.clearance_map > radius)
+            masks = area_masks(self.district, self.occupancy)
+            open_ground = self.streets | np.logical_or.reduce(
+                [masks[a.name] for a in self.rooms if a.kind != "block"] or [np.zeros_like(self.streets)]
+            )
+            xs, ys = self.occupancy.cell_centres()
+            x0, x1, y0, y1 = self.occupancy.extent
+            edge = radius + 0.5 * self.occupancy.resolution  # jittered points stay inside, as is_free wants
+            open_ground &= (xs >= x0 + edge) & (xs <= x1 - edge) & (ys >= y0 + edge) & (ys <= y1 - edge)
+            if n == 0 or not np.any(open_ground & (labels > 0)):
+                raise ValueError(f"no open cell with clearance > {radius} m")
+            biggest = int(np.argmax(np.bincount(labels[open_ground].ravel(), minlength=n + 1)[1:])) + 1
+            self._free_cells[key] = np.argwhere(open_ground & (labels == biggest))
+        cells = self._free_cells[key]
+        cell = cells[int(rng.integers(len(cells)))]
+        jitter = rng.uniform(-0.49, 0.49, size=2) * self.occupancy.resolution
+        return self.occupancy.to_world(cell) + jitter
