@@ -70,6 +70,7 @@ class TVLQRController:
         lin = Linearize(self.plant, ctx)
         self._K_hover, self._S_hover = LinearQuadraticRegulator(lin.A(), lin.B(), self.Q, self.R)
         self._result: Any = None
+        self._reference: TimedReference | None = None
         self._span = (math.inf, -math.inf)
         self._x_end = np.zeros(12)
         self.reset()
@@ -88,6 +89,8 @@ class TVLQRController:
         )
         from pydrake.trajectories import PiecewisePolynomial
 
+        if reference is self._reference:  # the same object again (a re-run): the solution stands
+            return
         wall = time.perf_counter()
         times, X, U = nominal(reference, self.params, math.radians(self.cfg.max_tilt_deg))
         self._x_end = X[:, -1].copy()
@@ -109,6 +112,7 @@ class TVLQRController:
             self._span = (float(times[0]), float(times[-1]))
         except RuntimeError as exc:  # the Riccati integration diverged: hold the samples with the hover LQR
             self.solve_error = str(exc).split(".")[0]
+        self._reference = reference
         self.build_seconds = time.perf_counter() - wall
 
     def command(self, state: RobotState, reference: ReferenceSample) -> RotorCommand:

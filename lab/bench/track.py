@@ -33,6 +33,7 @@ RANDOM_START = Pose(
 )  # [m] waypoints reach +-7.85 m in z, splines overshoot: keep clear of the floor
 TARGETS = {"circle 0.31 m/s": 0.8, "circle 0.94 m/s": 5.0}  # [cm] SE(3) RMSE to meet (RotorPy: 0.83 / 5.4)
 RTF_TARGET = 50.0
+REPEATS = 3  # runs of each analytic reference; the table gives the median real-time factor
 # [s] Random plans are 25-50 s long; a reference longer than this is a timing outlier (seen: ~7 % of them come
 # back from parameterize hours long, crawling at < 1 mm/s), skipped and counted rather than flown.
 MAX_PLAN_S = 120.0
@@ -93,10 +94,11 @@ def _uav_rows(n: int, tvlqr_plans: int) -> list[dict]:
         for key in UAV_CONTROLLERS:
             for name, ref in uav_references().items():
                 ctrl = _controller(key)
-                rep = track(robot, ctrl, ref)
+                # Runs are deterministic; repeats only steady the real-time factor on a shared machine.
+                reps = [track(robot, ctrl, ref) for _ in range(REPEATS)]
                 build = [ctrl.build_seconds] if hasattr(ctrl, "build_seconds") else []
-                row = _row("uav", key, name, [rep], [robot.saturation_fraction], build)
-                row["crashes"] = int(robot.failure() is not None)
+                row = _row("uav", key, name, reps, [robot.saturation_fraction], build)
+                row["crashes"], row["runs"] = int(robot.failure() is not None), 1
                 rows.append(row)
             count = min(n, tvlqr_plans) if key == "tvlqr" else n
             if count <= 0:
@@ -125,10 +127,12 @@ def _wheeled_rows() -> list[dict]:
     robot = make_robot("wheeled")
     refs = {"line 0.5 m/s": line(3.0, 0.5), "circle 0.5 m/s": circle(1.0, 0.5), "figure-8": figure_eight(2.0, 16.0)}
     try:
-        return [
-            _row("wheeled", "unicycle", name, [track(robot, _controller("unicycle"), ref)], [], [])
-            for name, ref in refs.items()
-        ]
+        rows = []
+        for name, ref in refs.items():
+            ctrl = _controller("unicycle")
+            rows.append(_row("wheeled", "unicycle", name, [track(robot, ctrl, ref) for _ in range(REPEATS)], [], []))
+            rows[-1]["runs"] = 1
+        return rows
     finally:
         robot.scene.close()
 
@@ -185,4 +189,7 @@ def main(robot: str = "uav", n: int = 100, tvlqr_plans: int = 10) -> None:
         if skipped:
             checks.append(f"random plans timed longer than {MAX_PLAN_S:.0f} s, skipped: {', '.join(skipped)}")
         table.caption = "SE(3) targets: " + "; ".join(checks)
-    Console().print(table)
+    console = Console()
+    if not console.is_terminal:  # a log or a pipe: rich's 80 columns would wrap every row
+        console = Console(width=130)
+    console.print(table)

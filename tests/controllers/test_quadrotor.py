@@ -188,12 +188,15 @@ def test_unbound_controllers_assume_the_default_frame(robot):
 
 
 def test_tvlqr_tracks_a_short_circle_and_holds_its_end(robot):
-    ctrl = TVLQRController()
-    report = track(robot, ctrl, circle(0.5, 0.5, 5.0, start=UP), settle=1.0)
+    ctrl, ref = TVLQRController(), circle(0.5, 0.5, 5.0, start=UP)
+    report = track(robot, ctrl, ref, settle=1.0)
     assert_tracks(report, rmse_pos=2e-4, max_pos=3e-4)  # measured 7e-5 / 1.3e-4 m
     assert np.linalg.norm(report.executed[-1, :3] - report.reference[-1, :3]) < 1e-4  # 2e-6 m after the end
     assert ctrl.build_seconds > 0.0 and ctrl.solve_error == ""  # about 1 s for this 5 s reference
     assert robot.saturation_fraction == 0.0
+    built = ctrl.build_seconds
+    ctrl.set_reference(ref)  # the same reference again: nothing to solve
+    assert ctrl.build_seconds == built
 
 
 def test_tvlqr_without_a_reference_holds_the_sample(robot):
