@@ -34,8 +34,8 @@ RANDOM_START = Pose(
 TARGETS = {"circle 0.31 m/s": 0.8, "circle 0.94 m/s": 5.0}  # [cm] SE(3) RMSE to meet (RotorPy: 0.83 / 5.4)
 RTF_TARGET = 50.0
 REPEATS = 3  # runs of each analytic reference; the table gives the median real-time factor
-# [s] Random plans are 25-50 s long; a reference longer than this is a timing outlier (seen: ~7 % of them come
-# back from parameterize hours long, crawling at < 1 mm/s), skipped and counted rather than flown.
+# [s] Random plans are 25-65 s long; a longer reference would be a timing outlier (parameterize once returned
+# hours-long crawls on ~7 % of them, now caught by its toppra_slow fallback): skipped and counted, not flown.
 MAX_PLAN_S = 120.0
 
 

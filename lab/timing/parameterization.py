@@ -36,6 +36,7 @@ from lab.types import Limits, RobotState, Waypoints
 # far less in between (p99 3e-5): a margin that small does not cut a start at exactly the limit noticeably.
 ACC_MARGIN = 0.99
 VEL_MARGIN = 0.9999
+SLOW_FACTOR = 20.0  # a toppra result slower than this times the plain bound is checked against the trapezoid
 START_KEPT = 0.99  # a start speed cut below this fraction of the robot's own is flagged "start_velocity_clipped"
 _DEFAULT_CFG = TimingConfig()
 
@@ -156,12 +157,24 @@ def parameterize(
     dims = heading_dims(valid)
     profile, reason = toppra_profile(path, dims, limits, sd_want, cfg.grid_points)
     ref = _finish(path, profile, sd_want, "toppra", flags, limits, t0, dt) if profile is not None else None
-    if ref is None:
-        status = f"fallback:{reason or 'nonfinite'}"
+    slow = ref is not None and ref.duration > SLOW_FACTOR * _duration_bound(path.length, limits, dims)
+    if ref is None or slow:
+        # toppra failed, or crawled: on jagged paths its grid can pin the speed near zero over whole
+        # stretches (hours for a 40 m plan); the trapezoid along the same path is then far better.
+        status = "fallback:toppra_slow" if slow else f"fallback:{reason or 'nonfinite'}"
         v_lim, a_lim = limits.velocity_vector(), limits.acceleration_vector()
         profile = trapezoid_profile(path, sd_want, v_lim, a_lim, dims, 4 * cfg.grid_points)
-        ref = _finish(path, profile, sd_want, status, flags, limits, t0, dt) if profile is not None else None
+        alt = _finish(path, profile, sd_want, status, flags, limits, t0, dt) if profile is not None else None
+        if alt is not None and (ref is None or alt.duration < ref.duration):
+            ref = alt
     return ref or stop_reference(pose, vel, limits, t0, dt, (*flags, "unsolvable"))
+
+
+def _duration_bound(length: float, limits: Limits, dims: np.ndarray) -> float:
+    """A generous time [s] to cover ``length`` [m] of path: at the slowest used speed limit, plus a stop-start."""
+    v = float(np.min(limits.velocity_vector()[dims]))
+    a = float(np.min(limits.acceleration_vector()[dims]))
+    return length / v + 2.0 * v / a
 
 
 def _finish(

@@ -183,3 +183,18 @@ def test_unknown_reach_for_uav_plan_beyond_it() -> None:
     ref = parameterize(Waypoints(pts, UAV), RobotState(0.0, Pose()), Limits((2, 2, 1), (2, 2, 1), 1, 1))
     assert "clipped" in ref.flags
     assert ref.q[-1, 2] == pytest.approx(4 * 7.93)
+
+
+def test_jagged_3d_plan_does_not_crawl():
+    """A jagged UAV plan on which toppra's grid pins the speed near zero (hours for 40 m) falls back to the
+    trapezoid along the same path, within the limits."""
+    pts = [
+        [0.97, 0.5, -4.8, 0.05], [1.89, -0.45, -0.18, 0.99], [2.66, 2.92, 6.68, 0.52], [2.92, -2.02, 5.97, 0.65],
+        [3.4, -2.12, -1.64, 0.85], [4.37, -1.22, -3.61, 0.76], [5.72, -1.61, -5.63, 0.35], [6.05, 0.07, -2.44, 1.03],
+    ]  # fmt: skip
+    limits = Limits((3.0, 3.0, 1.5), (3.64, 3.64, 3.68), 1.5, 3.0)
+    pose = Pose(0.0, 0.0, 15.0, 0.0)
+    ref = parameterize(Waypoints(np.array(pts), (True, True, True, True), pose), RobotState(0.0, pose), limits)
+    assert ref.duration < 120.0, (ref.duration, ref.status)
+    assert max(limit_ratio(ref, limits)) <= 1.01
+    assert np.linalg.norm(ref.q[-1, :3] - pose.to_world(np.array(pts))[-1, :3]) < 0.01
