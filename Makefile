@@ -35,6 +35,8 @@ bench: setup
 	$(BIN)/navlab bench timing
 	$(BIN)/navlab bench loop
 	$(BIN)/navlab bench policy
+	$(BIN)/navlab bench track --robot wheeled
+	$(BIN)/navlab bench track --robot uav
 
 lint: setup
 	$(BIN)/ruff check .
