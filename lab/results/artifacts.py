@@ -39,7 +39,11 @@ def plot_topdown(rec: EpisodeRecord, path: Path) -> None:
 
     info = rec.scene_info
     grid = info["occupancy"]
-    fig, ax = plt.subplots(figsize=(7, 6), dpi=110)
+    flying = bool(rec.arrays) and rec.scene_info.get("dims") == 3
+    if flying:  # a second panel: altitude against time, with the obstacle tops below the body
+        fig, (ax, side) = plt.subplots(2, 1, figsize=(7, 8.5), dpi=110, height_ratios=(3, 1))
+    else:
+        fig, ax = plt.subplots(figsize=(7, 6), dpi=110)
     ax.imshow(
         grid.occupied, origin="lower", extent=grid.extent, cmap="Greys", vmin=0, vmax=1.6, interpolation="nearest"
     )
@@ -91,9 +95,26 @@ def plot_topdown(rec: EpisodeRecord, path: Path) -> None:
     ax.set_ylabel("y [m]")
     ax.set_aspect("equal")
     ax.legend(fontsize=6, loc="upper right")
+    if flying:
+        _altitude_panel(side, rec)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+
+def _altitude_panel(ax, rec: EpisodeRecord) -> None:
+    """Executed and reference altitude [m] over time, and the highest obstacle under the body."""
+    t, ex, ref = rec.arrays["t"], rec.arrays["executed"], rec.arrays["reference"]
+    heights = rec.scene_info.get("height_map")
+    if heights is not None:
+        grid = rec.scene_info["occupancy"]
+        cells = grid.to_cell(ex[:, :2])
+        ax.fill_between(t, 0, heights[cells[:, 0], cells[:, 1]], color="#999999", alpha=0.5, label="obstacle below")
+    ax.plot(t, ref[:, 2], "--", color="#ff7f0e", lw=0.9, label="reference")
+    ax.plot(t, ex[:, 2], "-", color="#1f77b4", lw=1.2, label="executed")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("altitude [m]")
+    ax.legend(fontsize=6, loc="upper right")
 
 
 def save_video(frames: list[np.ndarray], path: Path, fps: float) -> Path:

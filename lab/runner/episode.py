@@ -198,6 +198,8 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
     rec.arrays = {"t": t, "executed": executed, "reference": ref, "collision": np.asarray(log_coll)}
     rec.scene_info = {
         "occupancy": scene.occupancy,
+        "height_map": getattr(scene, "height_map", None),
+        "dims": task.dims,
         "objects": scene.objects,
         "goal_points": task.goal_points(),
         "success_radius": task.success_radius,
