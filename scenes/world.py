@@ -156,3 +156,22 @@ class PyBulletScene:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+class GeneratedScene(PyBulletScene):
+    """A scene generated from a seed by ``_build(cfg, rng)``; ``cfg.seed``, when set, overrides the episode's
+    seed. A build that fails closes the physics client before the error propagates."""
+
+    def __init__(self, cfg, seed: int) -> None:
+        seed = cfg.seed if cfg.seed is not None else seed
+        super().__init__(seed, use_egl=cfg.renderer == "egl")
+        self.cfg = cfg
+        try:
+            self._build(cfg, np.random.default_rng(seed))
+        except BaseException:
+            self.close()  # a failed build must not leak its physics client
+            raise
+        self._free_cells: dict[float, np.ndarray] = {}
+
+    def _build(self, cfg, rng: np.random.Generator) -> None:
+        raise NotImplementedError

@@ -24,7 +24,7 @@ from scenes.indoor.layout import Door, Layout, Room, generate_layout
 from scenes.indoor.occupancy import layout_occupancy, pad_for, rect_window, room_masks
 from scenes.indoor.placement import place_furniture
 from scenes.indoor.query import parse
-from scenes.world import PyBulletScene, add_floor
+from scenes.world import GeneratedScene, add_floor
 
 __all__ = ["Door", "IndoorScene", "Layout", "Room"]
 
@@ -42,7 +42,7 @@ def _height_map(walls: OccupancyGrid, objects: tuple[SceneObject, ...], wall_hei
 # Defined here, not in a submodule: the registry's lazy entry is "scenes.indoor:IndoorScene" and register()
 # refuses the same key under another module path.
 @SCENES.register("indoor")
-class IndoorScene(PyBulletScene):
+class IndoorScene(GeneratedScene):
     """An apartment of ``cfg.rooms`` rooms (fewer only when ``cfg.size`` cannot hold that many rooms of 2.2 m)
     with ``cfg.furniture_per_room`` pieces each (fewer where a piece would block a path; see
     :mod:`scenes.indoor.placement`).
@@ -57,17 +57,6 @@ class IndoorScene(PyBulletScene):
             footprint, 0 on open floor [m]; ``ceiling`` is the wall height.
         wall_ids: the PyBullet bodies holding the walls (16 pieces per body).
     """
-
-    def __init__(self, cfg: IndoorSceneConfig, seed: int) -> None:
-        seed = cfg.seed if cfg.seed is not None else seed
-        super().__init__(seed, use_egl=cfg.renderer == "egl")
-        self.cfg = cfg
-        try:
-            self._build(cfg, np.random.default_rng(seed))
-        except BaseException:
-            self.close()  # a failed build must not leak its physics client
-            raise
-        self._free_cells: dict[float, np.ndarray] = {}
 
     def _build(self, cfg: IndoorSceneConfig, rng: np.random.Generator) -> None:
         """Plan, furnish, rasterise, then create the bodies (in that order, so the rng stream is fixed)."""

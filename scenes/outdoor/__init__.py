@@ -25,14 +25,14 @@ from scenes.outdoor.generate import generate_district
 from scenes.outdoor.plan import Area, District, Piece
 from scenes.outdoor.query import match
 from scenes.outdoor.raster import area_masks, rasterise, street_mask
-from scenes.world import PyBulletScene
+from scenes.world import GeneratedScene
 
 __all__ = ["Area", "District", "OutdoorScene", "Piece"]
 
 
 # Defined here, not in a submodule: the registry's lazy entry is "scenes.outdoor:OutdoorScene".
 @SCENES.register("outdoor")
-class OutdoorScene(PyBulletScene):
+class OutdoorScene(GeneratedScene):
     """A city district of ``cfg.blocks`` squared blocks: building blocks of 1 to 4 buildings, a park, and
     plazas with ``cfg.landmarks`` landmarks; ``cfg.trees`` trees on sidewalks and in parks (fewer only where no
     spot is left; see :mod:`scenes.outdoor.generate`).
@@ -47,17 +47,6 @@ class OutdoorScene(PyBulletScene):
         ceiling: ``cfg.ceiling`` [m].
         streets: mask of the cells wholly on streets (their squares overlap no block).
     """
-
-    def __init__(self, cfg: OutdoorSceneConfig, seed: int) -> None:
-        seed = cfg.seed if cfg.seed is not None else seed
-        super().__init__(seed, use_egl=cfg.renderer == "egl")
-        self.cfg = cfg
-        try:
-            self._build(cfg, np.random.default_rng(seed))
-        except BaseException:
-            self.close()  # a failed build must not leak its physics client
-            raise
-        self._free_cells: dict[float, np.ndarray] = {}
 
     def _build(self, cfg: OutdoorSceneConfig, rng: np.random.Generator) -> None:
         self.district: District = generate_district(rng, cfg)
