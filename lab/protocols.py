@@ -77,7 +77,11 @@ class Scene(Protocol):
 
 @runtime_checkable
 class Embodiment(Protocol):
-    """A body: its dynamics backend, its limits, and its cameras."""
+    """A body: its dynamics backend, its limits, and its cameras.
+
+    Optional hook (the runner calls it when present): ``failure() -> tuple[Outcome, str] | None``, the body's
+    own verdict after each control step, e.g. ``(Outcome.CRASHED, "tilt 85 deg")`` for a UAV.
+    """
 
     family: Family
     limits: Limits
@@ -106,7 +110,13 @@ class Embodiment(Protocol):
 
 @runtime_checkable
 class Controller(Protocol):
-    """A tracking controller: a timed reference sample in, a body command out, at ``rate_hz``."""
+    """A tracking controller: a timed reference sample in, a body command out, at ``rate_hz``.
+
+    Optional hooks (the runner and ``lab.testing.track`` call them when present): ``bind(robot)`` once, for
+    controllers that need the body's model parameters (mass, inertia, rotor limits); ``set_reference(ref)``
+    after each new :class:`lab.timing.TimedReference`, for controllers that plan over the whole reference
+    (time-varying LQR).
+    """
 
     rate_hz: float
 
