@@ -42,6 +42,36 @@ class EpisodeRecord:
     scene_info: dict[str, Any] = field(default_factory=dict)  # occupancy, objects, goal points for plots
 
 
+@dataclass
+class _StepLog:
+    """What the loop accumulates: per control step (time, executed and reference poses, contact) and per plan."""
+
+    t: list[float] = field(default_factory=list)
+    executed: list[np.ndarray] = field(default_factory=list)
+    reference: list[np.ndarray] = field(default_factory=list)
+    contact: list[bool] = field(default_factory=list)
+    collisions: int = 0  # contact episodes (rising edges), not steps
+    fallbacks: int = 0
+    start_clipped: int = 0
+    plan_ms: list[float] = field(default_factory=list)
+    render_s: float = 0.0
+    status: dict[str, int] = field(default_factory=dict)
+    stopped: bool = False
+
+    def record(self, state: RobotState, reference: np.ndarray, touching: bool) -> None:
+        self.collisions += int(touching and not (self.contact and self.contact[-1]))
+        self.t.append(state.t)
+        self.executed.append(state.pose.as_array())
+        self.reference.append(reference)
+        self.contact.append(touching)
+
+    def count_plan(self, reference, ms: float) -> None:
+        self.plan_ms.append(ms)
+        self.status[reference.status] = self.status.get(reference.status, 0) + 1
+        self.fallbacks += int(reference.is_fallback)
+        self.start_clipped += int("start_velocity_clipped" in reference.flags)
+
+
 def episode_seed(base_seed: int, index: int) -> int:
     """Seed of episode ``index``: independent of every other episode, so resumed runs match fresh ones."""
     return int(np.random.SeedSequence([base_seed, index]).generate_state(1)[0])
@@ -90,23 +120,16 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
     stuck_steps = round(cfg.runner.stuck_time_s / dt)
     max_reach = cfg.timing.max_reach or 4.0 * ALPHA_TASK[robot.family][0]
 
-    log_t, log_exec, log_ref, log_coll = [], [], [], []
+    log = _StepLog()
     state: RobotState = robot.state()
-    log_t.append(state.t)
-    log_exec.append(state.pose.as_array())
-    log_ref.append(state.pose.as_array())
-    log_coll.append(False)
+    log.record(state, state.pose.as_array(), False)
     task.update(state)
     reference = None
-    collisions, in_contact, fallbacks, start_clipped, stopped = 0, False, 0, 0, False
-    status_counts: dict[str, int] = {}
-    plan_ms: list[float] = []
-    render_s = 0.0
     for step in range(max_steps):
         if step % steps_per_plan == 0:
             t_render = time.perf_counter()
             frames = scene.render(robot.rig, state.pose)
-            render_s += time.perf_counter() - t_render
+            log.render_s += time.perf_counter() - t_render
             if record_video:
                 rec.frames.append(np.concatenate([f.rgb for f in frames], axis=1))
             obs = Observation(state.t, frames, task.instruction, robot.rig, state.pose, robot.family, state.velocity)
@@ -117,19 +140,16 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
                 break
             rec.plans.append(plan.world())
             if plan.is_stop():
-                stopped = True
+                log.stopped = True
                 inside = task.in_goal(task.where(state.pose))
                 rec.outcome = Outcome.SUCCESS if inside else Outcome.STOPPED_OUTSIDE
                 rec.reason = "stop plan inside the goal" if inside else "stop plan outside the goal"
                 break
             t_plan = time.perf_counter()
             reference = parameterize(plan, state, robot.limits, cfg.timing, max_reach=max_reach)
-            plan_ms.append(1e3 * (time.perf_counter() - t_plan))
-            status_counts[reference.status] = status_counts.get(reference.status, 0) + 1
+            log.count_plan(reference, 1e3 * (time.perf_counter() - t_plan))
             if hasattr(controller, "set_reference"):  # controllers that plan over the whole reference
                 controller.set_reference(reference)
-            fallbacks += int(reference.is_fallback)
-            start_clipped += int("start_velocity_clipped" in reference.flags)
         assert reference is not None  # step 0 always plans
         robot.apply(controller.command(state, reference.sample(state.t)))
         robot.advance(dt)
@@ -137,13 +157,8 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
         state = robot.state()
         task.update(state)
         touching = scene.in_collision(robot.body_id)
-        collisions += int(touching and not in_contact)
-        in_contact = touching
-        log_t.append(state.t)
-        log_exec.append(state.pose.as_array())
         ref_now = reference.sample(state.t)
-        log_ref.append(np.array([*ref_now.position, ref_now.yaw]))
-        log_coll.append(touching)
+        log.record(state, np.array([*ref_now.position, ref_now.yaw]), touching)
         failure = robot.failure() if hasattr(robot, "failure") else None
         if failure is not None:  # the body's own verdict: crashed (UAV), fell (legged)
             rec.outcome, rec.reason = failure
@@ -154,8 +169,8 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
         if not task.require_stop and task.in_goal(task.where(state.pose)):
             rec.outcome, rec.reason = Outcome.SUCCESS, "entered the goal region"
             break
-        if len(log_exec) > stuck_steps:
-            moved = float(np.linalg.norm(log_exec[-1][: task.dims] - log_exec[-1 - stuck_steps][: task.dims]))
+        if len(log.executed) > stuck_steps:
+            moved = float(np.linalg.norm(log.executed[-1][: task.dims] - log.executed[-1 - stuck_steps][: task.dims]))
             if moved < cfg.runner.stuck_distance:
                 rec.outcome = Outcome.STUCK
                 rec.reason = f"moved {moved:.2f} m in the last {cfg.runner.stuck_time_s:g} s"
@@ -163,16 +178,23 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
     else:
         rec.reason = f"no stop within {cfg.runner.max_time_s} s"
 
-    wall = time.perf_counter() - wall_start
-    t = np.asarray(log_t)
-    executed, ref = np.asarray(log_exec), np.asarray(log_ref)
+    rec.metrics, rec.arrays = _metrics(rec, log, task, robot, time.perf_counter() - wall_start)
+    rec.scene_info = _scene_info(scene, task)
+    return rec
+
+
+def _metrics(rec: EpisodeRecord, log: _StepLog, task: Any, robot: Any, wall: float):
+    """The episode's scalar metrics and its time series."""
+    oracle = task.oracle()
+    t = np.asarray(log.t)
+    executed, ref = np.asarray(log.executed), np.asarray(log.reference)
     track = tracking_metrics(executed[1:], ref[1:], planar=not VALID_DIMS[robot.family][2])
     success = rec.outcome == Outcome.SUCCESS
     dims = task.dims
     walked = path_length(executed[:, :dims])
     start = task.where(task.start)
     shortest = oracle.shortest_path_length(start)
-    rec.metrics = {
+    metrics = {
         "success": float(success),
         "oracle_success": float(task.min_distance_seen <= task.success_radius),
         "spl": spl(success, shortest, walked),
@@ -180,23 +202,29 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
         "ndtw": ndtw(oracle.shortest_path(start), executed[:, :dims]),
         "path_length": walked,
         "shortest_path": shortest,
-        "collisions": float(collisions),
-        "collision_steps": float(np.sum(log_coll)),
+        "collisions": float(log.collisions),
+        "collision_steps": float(np.sum(log.contact)),
         "track_rmse_pos": track.rmse_pos,
         "track_max_pos": track.max_pos,
         "track_rmse_yaw": track.rmse_yaw,
-        "timing_fallbacks": float(fallbacks),
-        "timing_start_clipped": float(start_clipped),  # plans that could not start at the current velocity
+        "timing_fallbacks": float(log.fallbacks),
+        "timing_start_clipped": float(log.start_clipped),  # plans that could not start at the current velocity
         "plans": float(len(rec.plans)),
-        "plan_ms_median": float(np.median(plan_ms)) if plan_ms else 0.0,
+        "plan_ms_median": float(np.median(log.plan_ms)) if log.plan_ms else 0.0,
         "sim_time": float(t[-1]),
         "wall_time": wall,
         "real_time_factor": float(t[-1] / wall) if wall > 0 else 0.0,
-        "render_ms_per_plan": 1e3 * render_s / max(len(rec.plans), 1),
-        "stopped": float(stopped),
+        "render_ms_per_plan": 1e3 * log.render_s / max(len(rec.plans), 1),
+        "stopped": float(log.stopped),
     }
-    rec.arrays = {"t": t, "executed": executed, "reference": ref, "collision": np.asarray(log_coll)}
-    rec.scene_info = {
+    arrays = {"t": t, "executed": executed, "reference": ref, "collision": np.asarray(log.contact)}
+    return metrics, arrays
+
+
+def _scene_info(scene: Any, task: Any) -> dict[str, Any]:
+    """What the top-down plot needs of the world and the goal."""
+    oracle = task.oracle()
+    return {
         "occupancy": scene.occupancy,
         "height_map": getattr(scene, "height_map", None),
         "dims": task.dims,
@@ -204,8 +232,6 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
         "goal_points": task.goal_points(),
         "success_radius": task.success_radius,
         "goal_distance": oracle.target.distance if hasattr(oracle, "target") else None,  # 2-D field only
-        "shortest_path": oracle.shortest_path(start),
+        "shortest_path": oracle.shortest_path(task.where(task.start)),
         "start": task.start,
-        "timing_status": status_counts,
     }
-    return rec
