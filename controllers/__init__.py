@@ -11,6 +11,7 @@ CONTROLLERS: Registry[Any] = Registry("controller")
 CONTROLLERS.register_lazy("unicycle", "controllers.unicycle:UnicycleController")
 CONTROLLERS.register_lazy("se3", "controllers.quadrotor:SE3Controller")
 CONTROLLERS.register_lazy("tvlqr", "controllers.quadrotor:TVLQRController")
+CONTROLLERS.register_lazy("twist_tracker", "controllers.legged:TwistTracker")
 
 
 def make(cfg: Any) -> Controller:

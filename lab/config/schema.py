@@ -152,7 +152,40 @@ class UavRobotConfig(Section):
     cameras: list[CameraConfig] | None = Field(None, description="null: front, left, right, rear")
 
 
-RobotConfig = tagged(WheeledRobotConfig, UavRobotConfig, default="wheeled")
+class QuadrupedRobotConfig(Section):
+    """A legged body driven through a body-twist interface (``robots.quadruped``).
+
+    ``template`` is a reduced-order Drake LeafSystem (planar body with first-order velocity response,
+    acceleration limits and gait-induced oscillation); ``multibody`` (the Unitree A1 on Drake's
+    MultibodyPlant with a walking controller) is not built yet.
+    """
+
+    type: Literal["quadruped"] = "quadruped"
+    fidelity: Literal["template", "multibody"] = "template"
+    tau_v: PositiveFloat = Field(0.25, description="velocity response time constant [s]")
+    tau_w: PositiveFloat = Field(0.2, description="yaw-rate response time constant [s]")
+    accel_max: tuple[PositiveFloat, PositiveFloat] = Field((2.0, 1.5), description="forward, lateral [m/s^2]")
+    yaw_acc_max: PositiveFloat = Field(4.0, description="[rad/s^2]")
+    speed_max: tuple[PositiveFloat, PositiveFloat] = Field((1.0, 0.5), description="forward, lateral [m/s]")
+    yaw_rate_max: PositiveFloat = Field(1.5, description="[rad/s]")
+    gait_hz: PositiveFloat = Field(2.5, description="trot frequency [Hz]")
+    bob: NonNegFloat = Field(0.01, description="body height oscillation amplitude [m]")
+    sway: NonNegFloat = Field(0.01, description="lateral oscillation amplitude [m]")
+    base_height: PositiveFloat = Field(0.28, description="nominal standing height of the base [m]")
+    fall_height: PositiveFloat = Field(0.15, description="base lower than this is a fall [m]")
+    fall_tilt_deg: float = Field(45.0, gt=5, lt=90, description="roll or pitch beyond this is a fall")
+    physics_hz: float = Field(200.0, ge=50, le=2000, description="integration rate [Hz]")
+    limits: LimitsConfig | None = Field(None, description="null: derived from the response model")
+    cameras: list[CameraConfig] | None = Field(None, description="null: one front camera")
+
+    @model_validator(mode="after")
+    def _fidelity_available(self) -> QuadrupedRobotConfig:
+        if self.fidelity == "multibody":
+            raise ValueError("fidelity 'multibody' (Drake A1) is not available yet; use 'template'")
+        return self
+
+
+RobotConfig = tagged(WheeledRobotConfig, UavRobotConfig, QuadrupedRobotConfig, default="wheeled")
 
 # ---------------------------------------------------------------------------------------------- controllers
 
@@ -197,8 +230,18 @@ class TVLQRControllerConfig(Section):
     max_tilt_deg: float = Field(60.0, gt=5, lt=85, description="tilt the nominal attitude is limited to")
 
 
+class TwistTrackerConfig(Section):
+    """Body-level tracking of a timed reference with twist commands, for legged bodies (``controllers.legged``)."""
+
+    type: Literal["twist_tracker"] = "twist_tracker"
+    rate_hz: float = Field(50.0, gt=0, le=1000)
+    k_pos: NonNegFloat = Field(2.0, description="position feedback [1/s]")
+    k_yaw: NonNegFloat = Field(3.0, description="heading feedback [1/s]")
+
+
 CONTROLLER_SECTIONS: dict[str, type[Section]] = {
     "unicycle": UnicycleControllerConfig,
+    "twist_tracker": TwistTrackerConfig,
     "se3": SE3ControllerConfig,
     "tvlqr": TVLQRControllerConfig,
 }
