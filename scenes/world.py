@@ -175,3 +175,32 @@ class GeneratedScene(PyBulletScene):
 
     def _build(self, cfg, rng: np.random.Generator) -> None:
         raise NotImplementedError
+
+    def _allowed_cells(self, radius: float) -> np.ndarray:
+        """Where free points may be drawn (a boolean mask of the grid); subclasses narrow it (rooms, streets)."""
+        return np.ones(self.occupancy.shape, dtype=bool)
+
+    def sample_free_point(self, rng: np.random.Generator, radius: float) -> np.ndarray:
+        """A point ``(2,)`` [m] in the allowed cells whose clearance exceeds ``radius`` [m].
+
+        Drawn uniformly over the allowed cells of the biggest connected region of clearance above ``radius``
+        (so any two samples for one radius are joined at that clearance), jittered within its cell so the
+        clearance lookup of the point stays that of its cell. The region is computed once per radius.
+
+        Raises:
+            ValueError: when no such cell exists.
+        """
+        from scipy import ndimage
+
+        key = round(float(radius), 6)
+        if key not in self._free_cells:
+            labels, n = ndimage.label(self.clearance_map > radius)
+            allowed = self._allowed_cells(radius)
+            if n == 0 or not np.any(allowed & (labels > 0)):
+                raise ValueError(f"no free cell with clearance > {radius} m")
+            biggest = int(np.argmax(np.bincount(labels[allowed].ravel(), minlength=n + 1)[1:])) + 1
+            self._free_cells[key] = np.argwhere(allowed & (labels == biggest))
+        cells = self._free_cells[key]
+        cell = cells[int(rng.integers(len(cells)))]
+        jitter = rng.uniform(-0.49, 0.49, size=2) * self.occupancy.resolution
+        return self.occupancy.to_world(cell) + jitter

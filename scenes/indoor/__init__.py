@@ -14,7 +14,6 @@ Modules: ``plan`` (Room, Door, WallBox, Layout), ``layout`` (generating a plan),
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
 
 from lab.config.schema import IndoorSceneConfig
 from lab.types import OccupancyGrid, SceneObject
@@ -95,26 +94,6 @@ class IndoorScene(GeneratedScene):
         """Distinct "colour category" labels of the scene's objects, sorted."""
         return sorted({o.label for o in self.objects})
 
-    def sample_free_point(self, rng: np.random.Generator, radius: float) -> np.ndarray:
-        """A point ``(2,)`` [m] inside some room whose clearance exceeds ``radius`` [m].
-
-        Drawn uniformly over the room-interior cells of the biggest connected region of such cells (doorways
-        included), so any two samples for the same radius are joined by a path of that clearance; jittered
-        within its cell, so the clearance lookup of the point stays that of its cell.
-
-        Raises:
-            ValueError: when no cell has that much clearance.
-        """
-        key = round(float(radius), 6)
-        if key not in self._free_cells:
-            # Outside cells are occupied, so the free region never leaves the apartment.
-            labels, n = ndimage.label(self.clearance_map > radius)
-            inside = np.logical_or.reduce(room_masks(self.layout, self.occupancy))
-            if n == 0 or not np.any(inside & (labels > 0)):
-                raise ValueError(f"no free cell with clearance > {radius} m")
-            biggest = int(np.argmax(np.bincount(labels[inside].ravel(), minlength=n + 1)[1:])) + 1
-            self._free_cells[key] = np.argwhere(inside & (labels == biggest))
-        cells = self._free_cells[key]
-        cell = cells[int(rng.integers(len(cells)))]
-        jitter = rng.uniform(-0.49, 0.49, size=2) * self.occupancy.resolution
-        return self.occupancy.to_world(cell) + jitter
+    def _allowed_cells(self, radius: float) -> np.ndarray:
+        """Room interiors (doorways join them; outside cells are occupied, so nothing leaves the apartment)."""
+        return np.logical_or.reduce(room_masks(self.layout, self.occupancy))

@@ -15,7 +15,6 @@ district), ``raster`` (occupancy, height map, masks), ``build`` (PyBullet bodies
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
 
 from lab.config.schema import OutdoorSceneConfig
 from lab.types import SceneObject
@@ -72,32 +71,13 @@ class OutdoorScene(GeneratedScene):
         """Distinct "colour category" labels of the scene's objects, sorted."""
         return sorted({o.label for o in self.objects})
 
-    def sample_free_point(self, rng: np.random.Generator, radius: float) -> np.ndarray:
-        """A point ``(2,)`` [m] on a street, a park or a plaza, at least ``radius`` [m] inside the district,
-        whose clearance exceeds ``radius`` [m].
-
-        Drawn uniformly over such cells of the biggest connected region of clearance above ``radius`` (so any
-        two samples for one radius are joined at that clearance), jittered within its cell.
-
-        Raises:
-            ValueError: when no such cell exists.
-        """
-        key = round(float(radius), 6)
-        if key not in self._free_cells:
-            labels, n = ndimage.label(self.clearance_map > radius)
-            masks = area_masks(self.district, self.occupancy)
-            open_ground = self.streets | np.logical_or.reduce(
-                [masks[a.name] for a in self.rooms if a.kind != "block"] or [np.zeros_like(self.streets)]
-            )
-            xs, ys = self.occupancy.cell_centres()
-            x0, x1, y0, y1 = self.occupancy.extent
-            edge = radius + 0.5 * self.occupancy.resolution  # jittered points stay inside, as is_free wants
-            open_ground &= (xs >= x0 + edge) & (xs <= x1 - edge) & (ys >= y0 + edge) & (ys <= y1 - edge)
-            if n == 0 or not np.any(open_ground & (labels > 0)):
-                raise ValueError(f"no open cell with clearance > {radius} m")
-            biggest = int(np.argmax(np.bincount(labels[open_ground].ravel(), minlength=n + 1)[1:])) + 1
-            self._free_cells[key] = np.argwhere(open_ground & (labels == biggest))
-        cells = self._free_cells[key]
-        cell = cells[int(rng.integers(len(cells)))]
-        jitter = rng.uniform(-0.49, 0.49, size=2) * self.occupancy.resolution
-        return self.occupancy.to_world(cell) + jitter
+    def _allowed_cells(self, radius: float) -> np.ndarray:
+        """Streets, parks and plazas, at least ``radius`` [m] inside the district (jitter included)."""
+        masks = area_masks(self.district, self.occupancy)
+        open_ground = self.streets | np.logical_or.reduce(
+            [masks[a.name] for a in self.rooms if a.kind != "block"] or [np.zeros_like(self.streets)]
+        )
+        xs, ys = self.occupancy.cell_centres()
+        x0, x1, y0, y1 = self.occupancy.extent
+        edge = radius + 0.5 * self.occupancy.resolution  # jittered points stay inside, as is_free wants
+        return open_ground & (xs >= x0 + edge) & (xs <= x1 - edge) & (ys >= y0 + edge) & (ys <= y1 - edge)
