@@ -8,29 +8,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
+from scenes.regions import Bounds, Region
 
 WALL_THICKNESS = 0.1  # [m]
 MIN_ROOM_SIDE = 2.2  # [m] shortest side a BSP split may leave
 JUNCTION_CLEARANCE = 0.3  # [m] from a doorway's edge to the face of the wall meeting its wall
 SNAP = 0.05  # [m]
 
-Bounds = tuple[float, float, float, float]  # (xmin, ymin, xmax, ymax) [m]
-
 
 @dataclass(frozen=True)
-class Room:
+class Room(Region):
     """A room: unique ``name`` ("bedroom 2"), ``kind`` ("bedroom") and ``bounds`` (xmin, ymin, xmax, ymax) [m]
     to the centre lines of its walls."""
-
-    name: str
-    kind: str
-    bounds: Bounds
-
-    @property
-    def centre(self) -> tuple[float, float]:
-        x0, y0, x1, y1 = self.bounds
-        return ((x0 + x1) / 2, (y0 + y1) / 2)
 
     @property
     def interior(self) -> Bounds:
@@ -43,11 +32,6 @@ class Room:
     def area(self) -> float:
         x0, y0, x1, y1 = self.bounds
         return (x1 - x0) * (y1 - y0)
-
-    def contains(self, xy: np.ndarray) -> bool:
-        """True when the point ``xy`` [m] lies within the room's bounds (boundaries included)."""
-        x0, y0, x1, y1 = self.bounds
-        return bool(x0 <= xy[0] <= x1 and y0 <= xy[1] <= y1)
 
 
 @dataclass(frozen=True)

@@ -13,8 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from scenes.indoor.furniture import Part
-
-Bounds = tuple[float, float, float, float]  # (xmin, ymin, xmax, ymax) [m]
+from scenes.regions import Bounds, Region
 
 SIDEWALK = 2.0  # [m] band along a block's edge where street trees stand
 SETBACK = 0.5  # [m] from the sidewalk's inner edge to the buildings
@@ -22,28 +21,14 @@ MIN_BLOCK = 9.0  # [m] shortest block side: sidewalks, setbacks and one 3 m buil
 
 
 @dataclass(frozen=True)
-class Area:
+class Area(Region):
     """A city block: unique ``name`` ("block 2-3": column 2, row 3, counted from the south-west corner),
     ``kind`` ("block" holds buildings, "park" trees, "plaza" landmarks) and ``bounds`` [m] to the kerb."""
-
-    name: str
-    kind: str
-    bounds: Bounds
-
-    @property
-    def centre(self) -> tuple[float, float]:
-        x0, y0, x1, y1 = self.bounds
-        return ((x0 + x1) / 2, (y0 + y1) / 2)
 
     def inset(self, d: float) -> Bounds:
         """The bounds shrunk by ``d`` [m] on every side."""
         x0, y0, x1, y1 = self.bounds
         return (x0 + d, y0 + d, x1 - d, y1 - d)
-
-    def contains(self, xy: np.ndarray) -> bool:
-        """True when ``xy`` [m] lies within the block's kerb (boundary included)."""
-        x0, y0, x1, y1 = self.bounds
-        return bool(x0 <= xy[0] <= x1 and y0 <= xy[1] <= y1)
 
 
 @dataclass(frozen=True)
