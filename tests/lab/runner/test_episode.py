@@ -42,11 +42,15 @@ def test_blind_policy_failure_is_an_outcome():
 
 
 def test_collision_ends_episode_when_asked():
-    cfg = make_cfg(policy={"type": "constant_velocity"}, runner={"max_time_s": 30, "end_on_collision": True})
-    rec = run_episode(cfg, 0)
-    assert rec.outcome in (Outcome.COLLISION, Outcome.STUCK)
-    if rec.outcome == Outcome.COLLISION:
-        assert rec.metrics["collisions"] >= 1
+    blind = {"type": "constant_velocity"}
+    ended = run_episode(make_cfg(policy=blind, runner={"max_time_s": 30, "end_on_collision": True}), 0)
+    assert ended.outcome == Outcome.COLLISION, ended.reason
+    assert ended.metrics["collisions"] == 1
+    # the same drive without the flag keeps pushing against the wall until the stuck test ends it
+    pushed = run_episode(make_cfg(policy=blind, runner={"max_time_s": 30, "end_on_collision": False}), 0)
+    assert pushed.outcome == Outcome.STUCK
+    assert pushed.metrics["sim_time"] > ended.metrics["sim_time"]
+    assert pushed.metrics["collision_steps"] > ended.metrics["collision_steps"]
 
 
 def test_missing_object_is_a_setup_outcome():
