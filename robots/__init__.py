@@ -10,7 +10,7 @@ from lab.registry import Registry
 ROBOTS: Registry[Any] = Registry("robot")
 ROBOTS.register_lazy("wheeled", "robots.wheeled:WheeledRobot")
 ROBOTS.register_lazy("uav", "robots.uav:UavRobot")
-ROBOTS.register_lazy("quadruped", "robots.quadruped:QuadrupedRobot")
+ROBOTS.register_lazy("quadruped", "robots.quadruped:make_quadruped")
 
 
 def make(cfg: Any, scene: Scene) -> Embodiment:

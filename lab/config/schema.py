@@ -152,12 +152,27 @@ class UavRobotConfig(Section):
     cameras: list[CameraConfig] | None = Field(None, description="null: front, left, right, rear")
 
 
+class QuadrupedMultibodyConfig(Section):
+    """The Unitree A1 on Drake's MultibodyPlant and its trot locomotion controller (fidelity ``multibody``)."""
+
+    time_step: float = Field(0.002, gt=0, le=0.01, description="plant's discrete (SAP) step [s]")
+    control_hz: float = Field(500.0, ge=50, le=2000, description="locomotion controller rate [Hz]")
+    gait_period: float = Field(0.36, gt=0.1, le=2.0, description="full trot cycle [s]")
+    swing_height: float = Field(0.07, gt=0, le=0.2, description="foot clearance at mid-swing [m]")
+    raibert_gain: NonNegFloat = Field(0.03, description="foot placement gain on the velocity error [s]")
+    kp: PositiveFloat = Field(60.0, description="joint stiffness of the PD loop [N m/rad]")
+    kd: NonNegFloat = Field(2.0, description="joint damping of the PD loop [N m s/rad]")
+    friction: PositiveFloat = Field(0.8, description="foot-ground Coulomb friction coefficient")
+    mass_scale: PositiveFloat = Field(1.0, description="multiplies every link's mass and inertia (mismatch)")
+
+
 class QuadrupedRobotConfig(Section):
     """A legged body driven through a body-twist interface (``robots.quadruped``).
 
     ``template`` is a reduced-order Drake LeafSystem (planar body with first-order velocity response,
-    acceleration limits and gait-induced oscillation); ``multibody`` (the Unitree A1 on Drake's
-    MultibodyPlant with a walking controller) is not built yet.
+    acceleration limits and gait-induced oscillation) whose defaults are fitted to step responses of
+    ``multibody``: the Unitree A1 on Drake's MultibodyPlant walked by the trot controller of
+    ``controllers.legged.locomotion`` (settings in the ``multibody`` subsection).
     """
 
     type: Literal["quadruped"] = "quadruped"
@@ -178,11 +193,7 @@ class QuadrupedRobotConfig(Section):
     limits: LimitsConfig | None = Field(None, description="null: derived from the response model")
     cameras: list[CameraConfig] | None = Field(None, description="null: one front camera")
 
-    @model_validator(mode="after")
-    def _fidelity_available(self) -> QuadrupedRobotConfig:
-        if self.fidelity == "multibody":
-            raise ValueError("fidelity 'multibody' (Drake A1) is not available yet; use 'template'")
-        return self
+    multibody: QuadrupedMultibodyConfig = Field(default_factory=lambda: QuadrupedMultibodyConfig())
 
 
 RobotConfig = tagged(WheeledRobotConfig, UavRobotConfig, QuadrupedRobotConfig, default="wheeled")

@@ -9,7 +9,6 @@ import numpy as np
 
 from lab.config.schema import QuadrupedRobotConfig
 from lab.types import Camera, Command, Family, Limits, Outcome, Pose, Rig, RobotState, TwistCommand, wrap_angle
-from robots import ROBOTS
 from robots.quadruped.gait import GaitOffsets, leg_angles, offsets
 from robots.quadruped.mirror import A1Mirror
 from robots.quadruped.template import NX, TemplateParams, accelerations, make_system
@@ -41,7 +40,6 @@ def default_rig() -> Rig:
     return Rig((Camera(height=CAMERA_HEIGHT, pitch=pitch, forward_offset=CAMERA_FORWARD),))
 
 
-@ROBOTS.register("quadruped")
 class QuadrupedRobot:
     """A quadruped driven by ``TwistCommand`` (body-frame vx, vy, wz) through its locomotion controller.
 

@@ -47,7 +47,7 @@ def drive(robot, command: TwistCommand, seconds: float, dt: float = DT) -> list:
 
 
 def test_registered_and_conforms(robot):
-    assert robots.ROBOTS.get("quadruped") is QuadrupedRobot
+    assert isinstance(robot, QuadrupedRobot)
     assert isinstance(robot, Embodiment)
     assert robot.family is Family.INDOOR and robot.fidelity == "template"
     assert robot.default_controller == "twist_tracker" and "twist_tracker" in CONTROLLERS
