@@ -41,11 +41,13 @@ def _parser() -> argparse.ArgumentParser:
     val.add_argument("--print", dest="show", action="store_true", help="print the resolved config")
 
     bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
-    bench.add_argument("name", choices=["timing", "loop", "policy", "track"])
+    bench.add_argument("name", choices=["timing", "loop", "policy", "track", "template-fit"])
     bench.add_argument(
         "--n", type=int, default=None, help="problem count (timing: plans; loop: episodes; track: random plans)"
     )
-    bench.add_argument("--robot", choices=["uav", "wheeled"], default="uav", help="body of `bench track`")
+    bench.add_argument(
+        "--robot", choices=["uav", "wheeled", "quadruped", "car"], default="uav", help="body of `bench track`"
+    )
     return parser
 
 
@@ -88,10 +90,22 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _bench(name: str, n: int | None, robot: str = "uav") -> int:
-    if name == "track":
+    if name == "track" and robot == "quadruped":
+        from lab.bench import track_quadruped
+
+        track_quadruped.main(**({"n": n} if n is not None else {}))
+    elif name == "track" and robot == "car":
+        from lab.bench import track_car
+
+        track_car.print_table(track_car.run(**({"n_random": n} if n is not None else {})))
+    elif name == "track":
         from lab.bench import track
 
         track.main(robot, **({"n": n} if n is not None else {}))
+    elif name == "template-fit":
+        from lab.bench import template_fit
+
+        template_fit.main()
     elif name == "timing":
         from lab.bench import timing
 

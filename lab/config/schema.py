@@ -189,7 +189,9 @@ class QuadrupedRobotConfig(Section):
     base_height: PositiveFloat = Field(0.28, description="nominal standing height of the base [m]")
     fall_height: PositiveFloat = Field(0.15, description="base lower than this is a fall [m]")
     fall_tilt_deg: float = Field(45.0, gt=5, lt=90, description="roll or pitch beyond this is a fall")
-    physics_hz: float = Field(200.0, ge=50, le=2000, description="integration rate [Hz]")
+    physics_hz: float = Field(
+        100.0, ge=50, le=2000, description="integration rate [Hz] (RK3: h / tau = 0.04 keeps it exact to ~1e-4)"
+    )
     limits: LimitsConfig | None = Field(None, description="null: derived from the response model")
     cameras: list[CameraConfig] | None = Field(None, description="null: one front camera")
 

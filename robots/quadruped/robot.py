@@ -81,6 +81,7 @@ class QuadrupedRobot:
         self._t_goal = 0.0  # [s] the time callers asked to advance to
         self._z0 = 0.0  # [m] floor height under the body (the reset pose's z)
         self._fall: tuple[Outcome, str] | None = None
+        self._cache: tuple | None = None  # ((steps, command), state, offsets) of the last query
         self.reset(Pose())
 
     # -- Embodiment protocol
@@ -91,7 +92,7 @@ class QuadrupedRobot:
         x0[:3] = (pose.x, pose.y, pose.yaw)
         self.context.SetContinuousState(x0)
         self._z0 = pose.z
-        self._steps, self._t_goal, self._fall = 0, 0.0, None
+        self._steps, self._t_goal, self._fall, self._cache = 0, 0.0, None, None
         self.apply(TwistCommand(0.0))
         self.simulator.Initialize()
         self._check_fall()
@@ -134,8 +135,7 @@ class QuadrupedRobot:
 
     def state(self) -> RobotState:
         """Pose with the gait's oscillation and tilt; gait-averaged world velocity; yaw rate [rad/s]."""
-        x = self._x()
-        off = self._offsets(x)
+        x, off = self._now()
         c, s = math.cos(x[2]), math.sin(x[2])
         return RobotState(
             t=self._steps * self.physics_dt,
@@ -160,18 +160,26 @@ class QuadrupedRobot:
     # -- extras
     def base_height(self) -> float:
         """Height [m] of the trunk origin above the world's z = 0 now."""
-        return self._z0 + self.cfg.base_height + self._offsets(self._x()).dz
+        return self._z0 + self.cfg.base_height + self._now()[1].dz
 
     def _x(self) -> list[float]:
         return self.context.get_continuous_state_vector().CopyToVector().tolist()
+
+    def _now(self) -> tuple[list[float], GaitOffsets]:
+        """State and gait offsets now, computed once per (physics step, command): the tracker, the fall check
+        and the mirror all ask for them between two advances."""
+        key = (self._steps, self.command)
+        if self._cache is None or self._cache[0] != key:
+            x = self._x()
+            self._cache = (key, x, self._offsets(x))
+        return self._cache[1], self._cache[2]
 
     def _offsets(self, x: list[float]) -> GaitOffsets:
         u = [self.command.vx, self.command.vy, self.command.wz]
         return offsets(self.cfg, x, accelerations(self.params, x, u))
 
     def _check_fall(self) -> None:
-        x = self._x()
-        off = self._offsets(x)
+        x, off = self._now()
         height = self._z0 + self.cfg.base_height + off.dz
         tilt = math.degrees(max(abs(off.roll), abs(off.pitch)))
         if height < self.cfg.fall_height:
@@ -182,4 +190,4 @@ class QuadrupedRobot:
     def _sync(self) -> None:
         pose = self.state().pose
         position = (pose.x, pose.y, pose.z + self.cfg.base_height)
-        self.mirror.sync(position, (pose.roll, pose.pitch, pose.yaw), leg_angles(self._x()))
+        self.mirror.sync(position, (pose.roll, pose.pitch, pose.yaw), leg_angles(self._now()[0]))

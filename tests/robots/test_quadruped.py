@@ -51,7 +51,7 @@ def test_registered_and_conforms(robot):
     assert isinstance(robot, Embodiment)
     assert robot.family is Family.INDOOR and robot.fidelity == "template"
     assert robot.default_controller == "twist_tracker" and "twist_tracker" in CONTROLLERS
-    assert robot.physics_dt == pytest.approx(1 / 200)
+    assert robot.physics_dt == pytest.approx(1 / 100)
     lim = robot.limits
     assert lim.v_max == pytest.approx((0.9, 0.45, 0.05)) and lim.a_max == pytest.approx((1.8, 1.35, 0.1))
     assert lim.yaw_rate_max == pytest.approx(1.35) and lim.yaw_acc_max == pytest.approx(3.6)
@@ -88,7 +88,7 @@ def test_reset_stands_at_rest(robot):
 
 def test_forward_step_response_is_first_order_with_tau_v(robot):
     # 0.4 m/s: the first-order rate 0.4 / 0.25 = 1.6 m/s^2 stays under accel_max, so no clipping.
-    states = drive(robot, TwistCommand(0.4), 2.0, dt=0.005)
+    states = drive(robot, TwistCommand(0.4), 2.0, dt=0.01)
     t = np.array([s.t for s in states])
     v = np.array([s.body_velocity()[0] for s in states])
     t63 = t[np.argmax(v >= 0.632 * 0.4)]
@@ -97,9 +97,9 @@ def test_forward_step_response_is_first_order_with_tau_v(robot):
 
 
 def test_acceleration_limit_respected(robot):
-    states = drive(robot, TwistCommand(1.0), 1.5, dt=0.005)
+    states = drive(robot, TwistCommand(1.0), 1.5, dt=0.01)
     v = np.array([0.0] + [s.body_velocity()[0] for s in states])
-    acc = np.diff(v) / 0.005
+    acc = np.diff(v) / 0.01
     assert acc.max() <= CFG.accel_max[0] * (1 + 1e-6)
     assert acc.max() >= 0.99 * CFG.accel_max[0]  # 1.0 / 0.25 = 4 m/s^2 wanted: it is the limit that acts
 
@@ -121,11 +121,11 @@ def test_lateral_and_turning_commands(robot):
 
 
 def test_gait_oscillation_and_acceleration_tilt(robot):
-    states = drive(robot, TwistCommand(0.2), 1.0, dt=0.005)
+    states = drive(robot, TwistCommand(0.2), 1.0, dt=0.01)
     # Speeding up: the nose lifts (negative pitch) by about atan(TILT_GAIN a / g) at a = 0.2 / tau_v.
     expected = math.atan(TILT_GAIN * 0.2 / CFG.tau_v / G)
     assert -states[0].pose.pitch == pytest.approx(expected, abs=0.02)
-    states = drive(robot, TwistCommand(0.5), 4.0, dt=0.005)[-200:]  # the last second, at steady speed
+    states = drive(robot, TwistCommand(0.5), 4.0, dt=0.01)[-100:]  # the last second, at steady speed
     z = np.array([s.pose.z for s in states])
     assert np.ptp(z) == pytest.approx(2 * CFG.bob, rel=0.1)
     lateral = np.array([-math.sin(s.pose.yaw) * s.pose.x + math.cos(s.pose.yaw) * s.pose.y for s in states])
