@@ -179,7 +179,7 @@ class QuadrupedRobot:
         return offsets(self.cfg, x, accelerations(self.params, x, u))
 
     def _check_fall(self) -> None:
-        x, off = self._now()
+        off = self._now()[1]
         height = self._z0 + self.cfg.base_height + off.dz
         tilt = math.degrees(max(abs(off.roll), abs(off.pitch)))
         if height < self.cfg.fall_height:
