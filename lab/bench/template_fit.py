@@ -58,7 +58,7 @@ def _moving_mean(x: np.ndarray, window: int) -> np.ndarray:
     """Centred moving mean of the rows of ``x`` over ``window`` samples (shrinking at the ends)."""
     if window <= 1:
         return x.copy()
-    c = np.cumsum(np.vstack([np.zeros((1, *x.shape[1:])), x]), axis=0)
+    c = np.cumsum(np.concatenate([np.zeros((1, *x.shape[1:])), x], axis=0), axis=0)
     k = np.arange(len(x))
     lo = np.clip(k - window // 2, 0, len(x))
     hi = np.clip(k + window - window // 2, 0, len(x))
@@ -92,25 +92,32 @@ def measure(robot, name: str, u: tuple[float, float, float], gait_period: float)
     )
 
 
-def template_response(params: dict[str, float], cfg: QuadrupedRobotConfig, u: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """The template's body-frame velocities (K, 3) at times ``t`` under step ``u`` from rest.
+def _axis_step(target: float, tau: float, a_max: float, t: np.ndarray) -> np.ndarray:
+    """Closed-form response from rest of ``v' = clip((target - v) / tau, +-a_max)`` at times ``t`` [s].
 
-    The model of ``robots.quadruped.template`` integrated per axis at 1 ms (exact enough for time constants
-    of a tenth of a second or more).
+    While the error is large the rate limit binds and ``v`` ramps at ``a_max``; from ``t1``, where the error
+    has shrunk to ``a_max tau``, the response is the first-order exponential.
+    """
+    m, sign = abs(target), math.copysign(1.0, target)
+    if m <= a_max * tau:
+        return target * (1.0 - np.exp(-t / tau))
+    t1 = (m - a_max * tau) / a_max
+    ramp = a_max * t
+    tail = m - a_max * tau * np.exp(-(t - t1) / tau)
+    return sign * np.where(t <= t1, ramp, tail)
+
+
+def template_response(params: dict[str, float], cfg: QuadrupedRobotConfig, u: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """The template's body-frame velocities (K, 3) at times ``t`` [s] under step ``u`` from rest.
+
+    The velocity model of ``robots.quadruped.template`` (each axis on its own: the commanded twist clipped to
+    the speed caps, a first-order response, its rate clipped), solved in closed form.
     """
     tau = (params["tau_v"], params["tau_v"], params["tau_w"])
     a_max = (params["accel_f"], params["accel_l"], params["yaw_acc_max"])
     caps = (cfg.speed_max[0], cfg.speed_max[1], cfg.yaw_rate_max)
-    h = 1e-3
-    n = round(t[-1] / h) + 1
-    v = np.zeros(3)
-    out = np.empty((n, 3))
     target = np.clip(u, -np.asarray(caps), np.asarray(caps))
-    for k in range(n):
-        out[k] = v
-        v = v + h * np.clip((target - v) / np.asarray(tau), -np.asarray(a_max), np.asarray(a_max))
-    idx = np.clip(np.round(t / h).astype(int), 0, n - 1)
-    return out[idx]
+    return np.column_stack([_axis_step(float(target[k]), tau[k], a_max[k], t) for k in range(3)])
 
 
 def params_of(cfg: QuadrupedRobotConfig) -> dict[str, float]:
@@ -152,8 +159,13 @@ def fit(responses: list[StepResponse], cfg: QuadrupedRobotConfig) -> dict[str, f
             out.append((model[:, axis] - r.v[:, axis]) / abs(r.u[axis]))
         return np.concatenate(out)
 
-    sol = least_squares(residuals, x0, bounds=([0.02, 0.02, 0.2, 0.2, 0.2], [2.0, 2.0, 10.0, 10.0, 20.0]))
-    return dict(zip(FITTED, sol.x.tolist(), strict=True))
+    bounds = ([0.02, 0.02, 0.2, 0.2, 0.2], [2.0, 2.0, 10.0, 10.0, 20.0])
+    # A rate limit that never binds has zero gradient, so a start with loose limits can stay stuck there;
+    # starts with tight limits (all binding) reach the fit from the other side. The best wins.
+    # The time constants trade against the limits, so start from a spread of them as well.
+    starts = [x0] + [np.array([tv, tw, 0.3, 0.3, 0.5]) for tv in (0.1, 0.3, 0.6) for tw in (0.1, 0.3, 0.6)]
+    best = min((least_squares(residuals, s, bounds=bounds) for s in starts), key=lambda sol: sol.cost)
+    return dict(zip(FITTED, best.x.tolist(), strict=True))
 
 
 def oscillation(r: StepResponse, cfg: QuadrupedRobotConfig) -> tuple[float, float]:
@@ -168,10 +180,9 @@ def oscillation(r: StepResponse, cfg: QuadrupedRobotConfig) -> tuple[float, floa
 
 def run(cfg: QuadrupedRobotConfig | None = None) -> dict:
     """Measure every step on the multibody A1, fit the template, and return the figures."""
-    from robots.quadruped.multibody import MultibodyQuadruped
-
     import scenes
     from lab.config.schema import EmptySceneConfig
+    from robots.quadruped.multibody import MultibodyQuadruped
 
     cfg = cfg if cfg is not None else QuadrupedRobotConfig()
     scene = scenes.make(EmptySceneConfig(size=20.0), 0)
