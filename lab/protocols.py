@@ -153,7 +153,14 @@ class Policy(Protocol):
 
 @runtime_checkable
 class Task(Protocol):
-    """Start, goal, instruction and success rule of an episode."""
+    """Start, goal, instruction and success rule of an episode.
+
+    Optional hook (the runner calls it when present, after the episode):
+    ``episode_metrics(t, executed, plans) -> dict[str, float]`` with the body's clock ``t`` (K,) [s], executed
+    poses ``executed`` (K, 4) ``(x, y, z, yaw)`` and every plan's world-frame waypoints (8, 4); its figures
+    join the episode's metrics (what the task measures beyond reaching a goal: tracking ratios, driving
+    scores). A task that needs per-step data records it in ``update(state)``.
+    """
 
     instruction: str
     start: Pose

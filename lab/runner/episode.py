@@ -217,6 +217,8 @@ def _metrics(rec: EpisodeRecord, log: _StepLog, task: Any, robot: Any, wall: flo
         "render_ms_per_plan": 1e3 * log.render_s / max(len(rec.plans), 1),
         "stopped": float(log.stopped),
     }
+    if hasattr(task, "episode_metrics"):  # task-specific figures (driving scores, tracking ratios, ...)
+        metrics.update(task.episode_metrics(t, executed, rec.plans))
     arrays = {"t": t, "executed": executed, "reference": ref, "collision": np.asarray(log.contact)}
     return metrics, arrays
 
