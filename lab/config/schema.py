@@ -159,11 +159,18 @@ class QuadrupedMultibodyConfig(Section):
     control_hz: float = Field(500.0, ge=50, le=2000, description="locomotion controller rate [Hz]")
     gait_period: float = Field(0.36, gt=0.1, le=2.0, description="full trot cycle [s]")
     swing_height: float = Field(0.07, gt=0, le=0.2, description="foot clearance at mid-swing [m]")
-    raibert_gain: NonNegFloat = Field(0.03, description="foot placement gain on the velocity error [s]")
+    raibert_gain: NonNegFloat = Field(
+        0.1, description="foot placement gain on the velocity error [s] (~0.6 sqrt(h / g): catches 1.5 m/s pushes)"
+    )
     kp: PositiveFloat = Field(60.0, description="joint stiffness of the PD loop [N m/rad]")
     kd: NonNegFloat = Field(2.0, description="joint damping of the PD loop [N m s/rad]")
     friction: PositiveFloat = Field(0.8, description="foot-ground Coulomb friction coefficient")
     mass_scale: PositiveFloat = Field(1.0, description="multiplies every link's mass and inertia (mismatch)")
+    stance_width: float = Field(0.0, ge=-0.05, le=0.1, description="feet this far outside the thigh joints [m]")
+    cmd_accel: tuple[PositiveFloat, PositiveFloat] = Field(
+        (2.0, 1.5), description="rate limit on the commanded forward, lateral velocity [m/s^2]"
+    )
+    cmd_yaw_acc: PositiveFloat = Field(4.0, description="rate limit on the commanded yaw rate [rad/s^2]")
 
 
 class QuadrupedRobotConfig(Section):

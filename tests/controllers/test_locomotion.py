@@ -1,0 +1,163 @@
+"""The trot controller on synthetic states: gait schedule, start and stop, foot placement, swing, feedforward."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from controllers.legged.leg_kinematics import foot_jacobians, foot_positions, nominal_feet, standing_joint_angles
+from controllers.legged.locomotion import A1_MASS, STANCE_FEEDBACK, G, TrotController, TrotSchedule, lift, min_jerk
+from lab.config.schema import QuadrupedRobotConfig
+
+CFG = QuadrupedRobotConfig(fidelity="multibody")
+DT = 0.002  # [s] 500 Hz, the default controller tick
+HALF = 90  # ticks per half cycle: 0.36 s / 2 / 2 ms
+PAIR_A = np.array([True, False, False, True])  # FR + RL
+Q_STAND = standing_joint_angles(CFG.base_height)
+
+
+def to_cycle_start(ctrl: TrotController, v=(0.0, 0.0, 0.0), w=(0.0, 0.0, 0.0), cycles: int = 8) -> None:
+    """Tick through ``cycles`` trot cycles (ramp and velocity filter settle), to the end of one: the next tick
+    starts pair A's swing."""
+    tick(ctrl, v, w, n=cycles * 2 * HALF)
+    while not (ctrl.schedule.walking and ctrl.schedule.tick == 0):
+        tick(ctrl, v, w)
+
+
+def tick(ctrl: TrotController, v=(0.0, 0.0, 0.0), w=(0.0, 0.0, 0.0), n: int = 1):
+    """``n`` ticks with the trunk level, at world velocity ``v`` and angular velocity ``w``; the last output."""
+    for _ in range(n):
+        out = ctrl.update(np.eye(3), np.asarray(v, float), np.asarray(w, float), Q_STAND)
+    return out
+
+
+def test_blends_are_smooth_and_end_where_they_should():
+    s = np.array([0.0, 0.5, 1.0])
+    b, db = min_jerk(s)
+    h, dh = lift(s)
+    assert b == pytest.approx([0.0, 0.5, 1.0]) and db == pytest.approx([0.0, 1.875, 0.0])
+    assert h == pytest.approx([0.0, 1.0, 0.0]) and dh == pytest.approx([0.0, 0.0, 0.0], abs=1e-12)
+
+
+def test_schedule_alternates_diagonal_pairs_and_counts_exact_ticks():
+    sched = TrotSchedule(0.36, DT)
+    assert sched.half_ticks == HALF and sched.swing_time == pytest.approx(0.18)
+    assert not sched.swinging().any() and sched.swing_progress() == 0.0
+    sched.step(True)
+    assert (sched.swinging() == PAIR_A).all() and sched.swing_progress() == pytest.approx(1 / HALF)
+    for _ in range(HALF - 1):
+        sched.step(True)
+    assert (sched.swinging() == PAIR_A).all() and sched.swing_progress() == 1.0  # touching down
+    sched.step(True)
+    assert (sched.swinging() == ~PAIR_A).all() and sched.swing_progress() == pytest.approx(1 / HALF)
+    for _ in range(HALF - 1):
+        sched.step(True)
+    assert sched.tick == 0 and (sched.swinging() == ~PAIR_A).all() and sched.swing_progress() == 1.0
+
+
+def test_schedule_stops_only_at_a_phase_boundary():
+    sched = TrotSchedule(0.36, DT)
+    for _ in range(30):
+        sched.step(True)
+    for _ in range(HALF - 30):  # asked to stop mid swing: the pair finishes its swing first
+        assert sched.walking and sched.swinging().sum() == 2
+        sched.step(False)
+    assert not sched.walking and not sched.swinging().any() and sched.tick == HALF
+    sched.step(False)
+    assert sched.tick == HALF  # standing: the clock of the gait does not run
+    sched.step(True)  # restarts with the other pair, from the boundary it stopped at
+    assert (sched.swinging() == ~PAIR_A).all() and sched.swing_progress() == pytest.approx(1 / HALF)
+
+
+def test_stands_still_without_a_command():
+    ctrl = TrotController(CFG, DT)
+    q_des, v_des, tau = tick(ctrl, n=500)
+    assert not ctrl.schedule.walking
+    assert np.allclose(q_des, Q_STAND, atol=1e-12) and np.allclose(v_des, 0.0)
+    # Feedforward: each foot pushes a quarter of the weight into the ground, tau = J^T f.
+    force = np.linalg.solve(np.transpose(foot_jacobians(Q_STAND), (0, 2, 1)), tau[:, :, None])[:, :, 0]
+    assert np.allclose(force, np.tile([0.0, 0.0, -A1_MASS * G / 4], (4, 1)), atol=1e-9)
+
+
+def test_small_commands_and_noise_do_not_start_the_gait():
+    ctrl = TrotController(CFG, DT)
+    ctrl.set_command(0.01, 0.01, 0.03)  # below START_SPEED, START_YAW_RATE
+    tick(ctrl, v=(0.02, 0.0, 0.0), n=200)
+    assert not ctrl.schedule.walking
+
+
+def test_a_push_starts_stepping():
+    ctrl = TrotController(CFG, DT)
+    tick(ctrl, v=(0.0, 0.5, 0.0), n=50)  # body knocked sideways at 0.5 m/s, no command
+    assert ctrl.schedule.walking
+
+
+def test_command_is_capped_and_rate_limited():
+    ctrl = TrotController(CFG, DT)
+    ctrl.set_command(5.0, -5.0, 9.0)
+    assert ctrl.command == pytest.approx([CFG.speed_max[0], -CFG.speed_max[1], CFG.yaw_rate_max])
+    tick(ctrl)
+    mb = CFG.multibody
+    assert ctrl.ramped == pytest.approx([mb.cmd_accel[0] * DT, -mb.cmd_accel[1] * DT, mb.cmd_yaw_acc * DT])
+
+
+def test_raibert_touchdown_point_and_stance_motion():
+    ctrl = TrotController(CFG, DT)
+    ctrl.set_command(0.5, 0.0, 0.0)
+    # Walking at 0.4 m/s under a 0.5 m/s command (after the ramp and the velocity filter have settled), at the
+    # start of a pair-A swing: the touchdown point is the hip, plus half a stance at the command, plus the
+    # Raibert gain on the velocity error.
+    to_cycle_start(ctrl, v=(0.4, 0.0, 0.0))
+    stance_before = ctrl.target[~PAIR_A].copy()
+    tick(ctrl, v=(0.4, 0.0, 0.0))
+    assert (ctrl.schedule.swinging() == PAIR_A).all()
+    home = nominal_feet(CFG.base_height)
+    t_stance = 0.18
+    want_x = home[PAIR_A, 0] + 0.5 * t_stance / 2 + CFG.multibody.raibert_gain * (0.4 - 0.5)
+    assert ctrl.touchdown[PAIR_A, 0] == pytest.approx(want_x, abs=1e-9)
+    assert ctrl.touchdown[PAIR_A, 1] == pytest.approx(home[PAIR_A, 1], abs=1e-9)
+    # Stance feet slide back at the command plus the velocity feedback, at the stance height.
+    rate = 0.5 + STANCE_FEEDBACK[0] * (0.5 - 0.4)
+    assert ctrl.target[~PAIR_A, 0] - stance_before[:, 0] == pytest.approx(-rate * DT, abs=1e-12)
+    assert ctrl.target[~PAIR_A, 2] == pytest.approx(home[~PAIR_A, 2])
+
+
+def test_yaw_rate_moves_the_touchdown_point_around_the_body():
+    ctrl = TrotController(CFG, DT)
+    ctrl.set_command(0.0, 0.0, 1.0)
+    to_cycle_start(ctrl, w=(0.0, 0.0, 1.0))
+    tick(ctrl, w=(0.0, 0.0, 1.0))
+    home = nominal_feet(CFG.base_height)[PAIR_A, :2]
+    half = 0.09  # half a stance [s]
+    want = home + half * np.column_stack([-home[:, 1], home[:, 0]])  # (T_st / 2) w x p
+    assert ctrl.touchdown[PAIR_A, :2] == pytest.approx(want, abs=1e-9)
+
+
+def test_swing_foot_lifts_swing_height_at_mid_swing_and_lands_on_target():
+    ctrl = TrotController(CFG, DT)
+    ctrl.set_command(0.5, 0.0, 0.0)
+    to_cycle_start(ctrl, v=(0.5, 0.0, 0.0))
+    lo = ctrl.target[PAIR_A].copy()
+    tick(ctrl, v=(0.5, 0.0, 0.0), n=HALF // 2)
+    stance_z = nominal_feet(CFG.base_height)[0, 2]
+    assert ctrl.target[PAIR_A, 2] == pytest.approx(stance_z + CFG.multibody.swing_height, abs=1e-9)
+    tick(ctrl, v=(0.5, 0.0, 0.0), n=HALF - HALF // 2)
+    assert ctrl.schedule.swing_progress() == 1.0
+    assert ctrl.target[PAIR_A] == pytest.approx(ctrl.touchdown[PAIR_A], abs=1e-12)
+    assert ctrl.target[PAIR_A, 0] - lo[:, 0] == pytest.approx(0.5 * 0.18, abs=1e-9)  # one stance's travel
+
+
+def test_joint_targets_reach_the_foot_targets():
+    ctrl = TrotController(CFG, DT)
+    ctrl.set_command(0.4, 0.2, 0.5)
+    q_des, _, _ = tick(ctrl, v=(0.3, 0.1, 0.0), n=321)
+    assert np.abs(foot_positions(q_des) - ctrl.target).max() < 1e-9
+
+
+def test_deterministic():
+    outs = []
+    for _ in range(2):
+        ctrl = TrotController(CFG, DT)
+        ctrl.set_command(0.5, -0.1, 0.3)
+        outs.append(np.concatenate([a.ravel() for a in tick(ctrl, v=(0.45, 0.0, 0.0), n=400)]))
+    assert np.array_equal(outs[0], outs[1])
