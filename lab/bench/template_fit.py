@@ -141,7 +141,8 @@ def velocity_rmse(params: dict[str, float], cfg: QuadrupedRobotConfig, r: StepRe
 def fit(responses: list[StepResponse], cfg: QuadrupedRobotConfig) -> dict[str, float]:
     """Least-squares fit of ``FITTED`` to the stepped axes of ``responses`` (each normalised by its command).
 
-    Only steps where the body did not fall count. Bounds keep the parameters physical.
+    Only steps where the body did not fall count. Bounds keep the parameters physical: the rate limits stay
+    within the locomotion controller's own command rate limits.
     """
     from scipy.optimize import least_squares
 
@@ -159,11 +160,15 @@ def fit(responses: list[StepResponse], cfg: QuadrupedRobotConfig) -> dict[str, f
             out.append((model[:, axis] - r.v[:, axis]) / abs(r.u[axis]))
         return np.concatenate(out)
 
-    bounds = ([0.02, 0.02, 0.2, 0.2, 0.2], [2.0, 2.0, 10.0, 10.0, 20.0])
+    # The locomotion controller rate-limits its command (``multibody.cmd_accel``, ``cmd_yaw_acc``): on average
+    # over a gait cycle the body cannot speed up faster than that, so those are the limits' upper bounds.
+    mb = cfg.multibody
+    bounds = ([0.02, 0.02, 0.2, 0.2, 0.2], [2.0, 2.0, mb.cmd_accel[0], mb.cmd_accel[1], mb.cmd_yaw_acc])
     # A rate limit that never binds has zero gradient, so a start with loose limits can stay stuck there;
     # starts with tight limits (all binding) reach the fit from the other side. The best wins.
     # The time constants trade against the limits, so start from a spread of them as well.
-    starts = [x0] + [np.array([tv, tw, 0.3, 0.3, 0.5]) for tv in (0.1, 0.3, 0.6) for tw in (0.1, 0.3, 0.6)]
+    starts = [np.clip(x0, bounds[0], bounds[1])]
+    starts += [np.array([tv, tw, 0.3, 0.3, 0.5]) for tv in (0.1, 0.3, 0.6) for tw in (0.1, 0.3, 0.6)]
     best = min((least_squares(residuals, s, bounds=bounds) for s in starts), key=lambda sol: sol.cost)
     return dict(zip(FITTED, best.x.tolist(), strict=True))
 

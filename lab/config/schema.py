@@ -184,15 +184,16 @@ class QuadrupedRobotConfig(Section):
 
     type: Literal["quadruped"] = "quadruped"
     fidelity: Literal["template", "multibody"] = "template"
-    tau_v: PositiveFloat = Field(0.25, description="velocity response time constant [s]")
-    tau_w: PositiveFloat = Field(0.2, description="yaw-rate response time constant [s]")
-    accel_max: tuple[PositiveFloat, PositiveFloat] = Field((2.0, 1.5), description="forward, lateral [m/s^2]")
+    # Defaults fitted to the multibody A1's gait-averaged step responses (`navlab bench template-fit`).
+    tau_v: PositiveFloat = Field(0.075, description="velocity response time constant [s]")
+    tau_w: PositiveFloat = Field(0.04, description="yaw-rate response time constant [s]")
+    accel_max: tuple[PositiveFloat, PositiveFloat] = Field((1.55, 1.43), description="forward, lateral [m/s^2]")
     yaw_acc_max: PositiveFloat = Field(4.0, description="[rad/s^2]")
     speed_max: tuple[PositiveFloat, PositiveFloat] = Field((1.0, 0.5), description="forward, lateral [m/s]")
     yaw_rate_max: PositiveFloat = Field(1.5, description="[rad/s]")
     gait_hz: PositiveFloat = Field(2.5, description="trot frequency [Hz]")
-    bob: NonNegFloat = Field(0.01, description="body height oscillation amplitude [m]")
-    sway: NonNegFloat = Field(0.01, description="lateral oscillation amplitude [m]")
+    bob: NonNegFloat = Field(0.001, description="body height oscillation amplitude [m]")
+    sway: NonNegFloat = Field(0.001, description="lateral oscillation amplitude [m]")
     base_height: PositiveFloat = Field(0.28, description="nominal standing height of the base [m]")
     fall_height: PositiveFloat = Field(0.15, description="base lower than this is a fall [m]")
     fall_tilt_deg: float = Field(45.0, gt=5, lt=90, description="roll or pitch beyond this is a fall")

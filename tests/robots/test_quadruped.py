@@ -19,12 +19,15 @@ from robots.quadruped import QuadrupedRobot
 from robots.quadruped.gait import TILT_GAIN, G
 
 DT = 0.02  # [s] 50 Hz commands, as the default controller sends them
-CFG = QuadrupedRobotConfig()
+# The response parameters these tests were worked out for (round numbers; the schema's defaults are the fit to
+# the multibody A1, `navlab bench template-fit`, and may move when that model changes).
+LEGACY = {"tau_v": 0.25, "tau_w": 0.2, "accel_max": (2.0, 1.5), "yaw_acc_max": 4.0, "bob": 0.01, "sway": 0.01}
+CFG = QuadrupedRobotConfig(**LEGACY)
 
 
 def build(**fields) -> QuadrupedRobot:
     scene = scenes.make(EmptySceneConfig(), seed=0)
-    body = robots.make(QuadrupedRobotConfig(**fields), scene)
+    body = robots.make(QuadrupedRobotConfig(**{**LEGACY, **fields}), scene)
     body.scene = scene
     return body
 

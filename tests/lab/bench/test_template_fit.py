@@ -101,3 +101,16 @@ def test_closed_form_matches_the_drake_template():
         robot.scene.close()
     want = template_response(params_of(CFG), CFG, u, T)
     assert np.abs(np.asarray(got) - want).max() < 2e-3  # RK3 at 100 Hz against the exact solution
+
+
+def test_schema_defaults_are_the_fit_to_the_multibody_a1():
+    """The template's defaults still describe the multibody body (rerun `navlab bench template-fit` if not)."""
+    from lab.bench.template_fit import run
+
+    out = run(QuadrupedRobotConfig())
+    assert not any(r.fell for r in out["responses"])
+    for k in FITTED:
+        assert out["fitted"][k] == pytest.approx(out["default"][k], rel=0.25), k
+    for name, err in out["rmse_default"].items():
+        bound = 0.1 if name.startswith("turn") else 0.05  # [rad/s] / [m/s]: yaw rate wobbles with the gait
+        assert err < bound, name
