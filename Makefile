@@ -35,6 +35,7 @@ bench: setup
 	$(BIN)/navlab bench timing
 	$(BIN)/navlab bench loop
 	$(BIN)/navlab bench policy
+	$(BIN)/navlab bench serve
 	$(BIN)/navlab bench track --robot wheeled
 	$(BIN)/navlab bench track --robot uav
 

@@ -12,6 +12,8 @@ CONTROLLERS.register_lazy("unicycle", "controllers.unicycle:UnicycleController")
 CONTROLLERS.register_lazy("se3", "controllers.quadrotor:SE3Controller")
 CONTROLLERS.register_lazy("tvlqr", "controllers.quadrotor:TVLQRController")
 CONTROLLERS.register_lazy("twist_tracker", "controllers.legged:TwistTracker")
+CONTROLLERS.register_lazy("lqr", "controllers.car:LQRCarController")
+CONTROLLERS.register_lazy("pure_pursuit", "controllers.car:PurePursuitController")
 
 
 def make(cfg: Any) -> Controller:

@@ -10,6 +10,7 @@ import sys
 from collections.abc import Sequence
 
 from lab.config import ConfigError, dump_resolved, load_experiment
+from lab.serve import cli as serve_cli
 
 EXIT_USAGE = 2
 
@@ -40,10 +41,15 @@ def _parser() -> argparse.ArgumentParser:
     add_config_args(val)
     val.add_argument("--print", dest="show", action="store_true", help="print the resolved config")
 
+    serve_cli.add_parser(sub)
+
     bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
-    bench.add_argument("name", choices=["timing", "loop", "policy", "track", "template-fit"])
+    bench.add_argument("name", choices=["timing", "loop", "policy", "track", "template-fit", "serve"])
     bench.add_argument(
-        "--n", type=int, default=None, help="problem count (timing: plans; loop: episodes; track: random plans)"
+        "--n",
+        type=int,
+        default=None,
+        help="problem count (timing: plans; loop: episodes; track: random plans; serve: requests)",
     )
     bench.add_argument(
         "--robot", choices=["uav", "wheeled", "quadruped", "car"], default="uav", help="body of `bench track`"
@@ -75,6 +81,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             result = run_experiment(cfg, args.out, quiet=args.quiet)
             print(f"results: {result.run_dir}")
             return 0
+        if args.command == "serve":
+            return serve_cli.run(args)
         if args.command == "bench":
             return _bench(args.name, args.n, args.robot)
     except ConfigError as exc:
@@ -114,6 +122,10 @@ def _bench(name: str, n: int | None, robot: str = "uav") -> int:
         from lab.bench import policy
 
         policy.main()
+    elif name == "serve":
+        from lab.bench import serve
+
+        serve.main(**({"n": n} if n else {}))
     else:
         from lab.bench import loop
 

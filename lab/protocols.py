@@ -156,10 +156,22 @@ class Task(Protocol):
     """Start, goal, instruction and success rule of an episode.
 
     Optional hook (the runner calls it when present, after the episode):
-    ``episode_metrics(t, executed, plans) -> dict[str, float]`` with the body's clock ``t`` (K,) [s], executed
-    poses ``executed`` (K, 4) ``(x, y, z, yaw)`` and every plan's world-frame waypoints (8, 4); its figures
+    ``episode_metrics(t, executed, plans, plan_t) -> dict[str, float]`` with the body's clock ``t`` (K,) [s],
+    executed poses ``executed`` (K, 4) ``(x, y, z, yaw)``, every plan's world-frame waypoints (8, 4) and the
+    observation time [s] of each plan ``plan_t`` (what open-loop scores compare at); its figures
     join the episode's metrics (what the task measures beyond reaching a goal: tracking ratios, driving
     scores). A task that needs per-step data records it in ``update(state)``.
+
+    Optional hook ``reference_path() -> np.ndarray`` ``(K, dims)`` [m]: the path nDTW compares the executed
+    path against (a VLN instruction's route), called after the episode; without it nDTW uses the oracle's
+    shortest path from the start.
+
+    Optional hook ``verdict(state, event) -> tuple[Outcome, str] | None``: the task's own judgement of how the
+    episode ends, replacing the runner's default rule. ``event`` is ``"stop"`` when the policy sends the stop
+    plan (default: success inside the goal region, else stopped outside; returning None lets the episode go on,
+    the body braking and holding, e.g. a follower waiting for its target) or ``"time_up"`` when
+    ``runner.max_time_s`` ran out (default: timeout, which None keeps; e.g. following the target to the end is
+    a success).
     """
 
     instruction: str

@@ -42,6 +42,12 @@ VALID_DIMS: dict[Family, tuple[bool, bool, bool, bool]] = {
 }
 
 
+# Time [s] between consecutive waypoints for families whose plans are timed poses rather than paths. Driving
+# data are ego poses every 0.5 s (nuScenes / NAVSIM at 2 Hz), so a car's plan also says how fast to go and is
+# timed through those instants (``lab.timing``); None: a path, timed time-optimally under the limits (toppra).
+WAYPOINT_DT: dict[Family, float | None] = {Family.INDOOR: None, Family.UAV: None, Family.CAR: 0.5}
+
+
 def wrap_angle(a: float | np.ndarray) -> float | np.ndarray:
     """Wrap an angle [rad] to ``[-pi, pi)``."""
     return (a + math.pi) % (2 * math.pi) - math.pi
@@ -311,7 +317,12 @@ class Outcome(StrEnum):
     CRASHED = "crashed"
     TIMING_FAILED = "timing_failed"
     POLICY_ERROR = "policy_error"
+    # the policy server could not be reached (connection refused, timeouts) after the client's retries; the
+    # body braked to rest from its state at that moment before the episode ended
+    POLICY_UNREACHABLE = "policy_unreachable"
     SETUP_FAILED = "setup_failed"  # the scene offers no valid episode (e.g. no such object)
+    LOST_TARGET = "lost_target"  # a follower was not following its target when the episode's time ran out
+    OFF_ROAD = "off_road"  # a car's centre left every lane of the road (highway-env's ``on_road`` false)
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ ROBOTS: Registry[Any] = Registry("robot")
 ROBOTS.register_lazy("wheeled", "robots.wheeled:WheeledRobot")
 ROBOTS.register_lazy("uav", "robots.uav:UavRobot")
 ROBOTS.register_lazy("quadruped", "robots.quadruped:make_quadruped")
+ROBOTS.register_lazy("car", "robots.car:CarRobot")
 
 
 def make(cfg: Any, scene: Scene) -> Embodiment:

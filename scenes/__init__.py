@@ -11,6 +11,7 @@ SCENES: Registry[Any] = Registry("scene")
 SCENES.register_lazy("empty", "scenes.empty:EmptyScene")
 SCENES.register_lazy("indoor", "scenes.indoor:IndoorScene")
 SCENES.register_lazy("outdoor", "scenes.outdoor:OutdoorScene")
+SCENES.register_lazy("driving", "scenes.driving:DrivingScene")
 
 
 def make(cfg: Any, seed: int) -> Scene:

@@ -16,12 +16,18 @@ import scenes
 from lab import policies, tasks
 from lab.config.schema import (
     CONTROLLER_SECTIONS,
+    DrivingSceneConfig,
+    DrivingTaskConfig,
     EmptySceneConfig,
     ExperimentConfig,
     IndoorSceneConfig,
     ObjectGoalTaskConfig,
+    ObjectSearchTaskConfig,
     OutdoorSceneConfig,
     PointGoalTaskConfig,
+    TrackingTaskConfig,
+    UavVlnTaskConfig,
+    VLNTaskConfig,
 )
 from lab.protocols import Controller, Embodiment, Policy, Scene
 from lab.tasks.base import BodySpec
@@ -31,8 +37,17 @@ SCENE_CONFIGS = {
     "indoor": IndoorSceneConfig(rooms=3),
     "empty": EmptySceneConfig(size=10.0),
     "outdoor": OutdoorSceneConfig(size=60.0, blocks=2, trees=5, landmarks=1),
+    "driving": DrivingSceneConfig(scenario="merge"),
 }
-TASK_CONFIGS = {"point_goal": PointGoalTaskConfig(), "object_goal": ObjectGoalTaskConfig()}
+TASK_CONFIGS = {
+    "point_goal": PointGoalTaskConfig(),
+    "object_goal": ObjectGoalTaskConfig(),
+    "driving": DrivingTaskConfig(),
+    "vln": VLNTaskConfig(),
+    "object_search": ObjectSearchTaskConfig(),
+    "tracking": TrackingTaskConfig(),
+    "uav_vln": UavVlnTaskConfig(),
+}
 
 
 def _section(union_field: str, key: str):

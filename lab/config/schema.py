@@ -85,7 +85,39 @@ class OutdoorSceneConfig(Section):
     renderer: Literal["tiny", "egl"] = "tiny"
 
 
-SceneConfig = tagged(IndoorSceneConfig, EmptySceneConfig, OutdoorSceneConfig, default="indoor")
+class DrivingSceneConfig(Section):
+    """A highway-env road with traffic, mirrored into PyBullet for the cameras (``scenes.driving``).
+
+    Nulls take the scenario's own value (highway-env's defaults, ``scenes.driving.scenarios``).
+    """
+
+    type: Literal["driving"] = "driving"
+    scenario: Literal["highway", "merge", "roundabout", "intersection"] = "highway"
+    seed: int | None = Field(None, description="traffic seed; null: the episode's")
+    vehicles: int | None = Field(None, ge=0, le=200, description="other vehicles at the start")
+    density: PositiveFloat = Field(1.0, le=5.0, description="traffic density (highway spacing, intersection spawns)")
+    lanes: int | None = Field(None, ge=1, le=6, description="lanes of the highway, merge main road or roundabout")
+    exit: Literal["left", "straight", "right"] | None = Field(None, description="roundabout / intersection exit")
+    duration: PositiveFloat | None = Field(None, le=600, description="driving time an episode asks for [s]")
+    ego_speed: PositiveFloat | None = Field(None, le=40, description="expert's cruise speed (IDM target) [m/s]")
+    simulation_hz: int = Field(20, ge=5, le=200, description="highway-env simulation_frequency [Hz]")
+    control_hz: int = Field(10, ge=1, le=100, description="ego action rate, highway-env policy_frequency [Hz]")
+    traffic_collisions: bool = Field(False, description="also check traffic-traffic collisions (N^2 per step)")
+    mirror: bool = Field(True, description="build the PyBullet mirror (road, vehicles) the cameras render")
+    mirror_margin: PositiveFloat = Field(150.0, description="road mirrored this far beyond the ego's reach [m]")
+    resolution: float = Field(0.5, gt=0.05, le=2.0, description="drivable-area grid cell [m]")
+    renderer: Literal["tiny", "egl"] = "tiny"
+
+    @model_validator(mode="after")
+    def _rates(self) -> DrivingSceneConfig:
+        if self.simulation_hz % self.control_hz:
+            raise ValueError(
+                f"simulation_hz ({self.simulation_hz}) must be a whole multiple of control_hz ({self.control_hz})"
+            )
+        return self
+
+
+SceneConfig = tagged(IndoorSceneConfig, EmptySceneConfig, OutdoorSceneConfig, DrivingSceneConfig, default="indoor")
 
 # ---------------------------------------------------------------------------------------------- robots
 
@@ -160,7 +192,10 @@ class QuadrupedMultibodyConfig(Section):
     gait_period: float = Field(0.36, gt=0.1, le=2.0, description="full trot cycle [s]")
     swing_height: float = Field(0.07, gt=0, le=0.2, description="foot clearance at mid-swing [m]")
     raibert_gain: NonNegFloat = Field(
-        0.1, description="foot placement gain on the velocity error [s] (~0.6 sqrt(h / g): catches 1.5 m/s pushes)"
+        0.17, description="foot placement gain on the velocity error [s] (~sqrt(h / g), the capture point's)"
+    )
+    attitude_gain: NonNegFloat = Field(
+        1.0, le=3.0, description="stance foot targets turned by this times the trunk's tilt (0: no attitude feedback)"
     )
     kp: PositiveFloat = Field(60.0, description="joint stiffness of the PD loop [N m/rad]")
     kd: NonNegFloat = Field(2.0, description="joint damping of the PD loop [N m s/rad]")
@@ -206,7 +241,36 @@ class QuadrupedRobotConfig(Section):
     multibody: QuadrupedMultibodyConfig = Field(default_factory=lambda: QuadrupedMultibodyConfig())
 
 
-RobotConfig = tagged(WheeledRobotConfig, UavRobotConfig, QuadrupedRobotConfig, default="wheeled")
+class CarRobotConfig(Section):
+    """A car: the ego vehicle of highway-env, its kinematic bicycle stepped by highway-env (``robots.car``).
+
+    Defaults are highway-env's: a 5 x 2 m vehicle, acceleration within +-5 m/s^2 and steering within +-45 deg
+    (``ContinuousAction``), speed within 40 m/s (``Vehicle.MAX_SPEED``).
+    """
+
+    type: Literal["car"] = "car"
+    length: float = Field(5.0, ge=2.0, le=12.0, description="vehicle length, also the bicycle's wheelbase [m]")
+    width: float = Field(2.0, ge=1.0, le=3.0, description="[m]")
+    height: float = Field(1.5, ge=0.5, le=4.0, description="box height where the car draws its own body [m]")
+    max_speed: PositiveFloat = Field(40.0, le=60.0, description="[m/s]")
+    acceleration_max: PositiveFloat = Field(5.0, le=15.0, description="|acceleration| command limit [m/s^2]")
+    steering_max_deg: float = Field(45.0, gt=1, lt=80, description="|front-wheel angle| command limit")
+    lateral_acc_max: PositiveFloat = Field(5.0, le=15.0, description="centripetal acceleration plans may ask [m/s^2]")
+    yaw_acc_max: PositiveFloat = Field(2.0, le=20.0, description="yaw acceleration plans may ask [rad/s^2]")
+    rig: Literal["six", "eight"] = Field("six", description="default rig: nuScenes-style 6 cameras, or 8 at 45 deg")
+    image_size: tuple[int, int] = Field((160, 90), description="default rig's image width, height [px]")
+    limits: LimitsConfig | None = Field(None, description="null: derived from the vehicle's limits")
+    cameras: list[CameraConfig] | None = Field(None, description="null: the default rig")
+
+    @field_validator("image_size")
+    @classmethod
+    def _image_size(cls, value: tuple[int, int]) -> tuple[int, int]:
+        if not all(8 <= v <= 2048 for v in value):
+            raise ValueError(f"image_size must be two sizes in [8, 2048] px, got {value}")
+        return value
+
+
+RobotConfig = tagged(WheeledRobotConfig, UavRobotConfig, QuadrupedRobotConfig, CarRobotConfig, default="wheeled")
 
 # ---------------------------------------------------------------------------------------------- controllers
 
@@ -260,11 +324,42 @@ class TwistTrackerConfig(Section):
     k_yaw: NonNegFloat = Field(3.0, description="heading feedback [1/s]")
 
 
+class LQRCarControllerConfig(Section):
+    """nuPlan's LQR tracker on the kinematic bicycle (``controllers.car``): a one-step LQR on the speed and one
+    on (lateral error, heading error, steering angle) with steering rate as input, each over ``horizon`` steps
+    of ``dt``. Defaults are nuPlan's / NAVSIM's."""
+
+    type: Literal["lqr"] = "lqr"
+    rate_hz: float = Field(10.0, gt=0, le=1000)
+    q_long: PositiveFloat = Field(10.0, description="weight on the speed error at the horizon")
+    r_long: PositiveFloat = Field(1.0, description="weight on the acceleration")
+    q_lat: tuple[NonNegFloat, NonNegFloat, NonNegFloat] = Field(
+        (1.0, 10.0, 0.0), description="weights on lateral error, heading error, steering angle"
+    )
+    r_lat: PositiveFloat = Field(1.0, description="weight on the steering rate")
+    dt: PositiveFloat = Field(0.1, le=1.0, description="discretisation step [s]")
+    horizon: int = Field(10, ge=2, le=100, description="steps the one-step LQR looks ahead")
+    stopping_velocity: PositiveFloat = Field(0.2, description="below this reference and speed: P stop [m/s]")
+    stopping_gain: PositiveFloat = Field(0.5, description="P gain of the stopping controller [1/s]")
+
+
+class PurePursuitControllerConfig(Section):
+    """Pure pursuit on the rear axle with a speed P loop and acceleration feed-forward (``controllers.car``)."""
+
+    type: Literal["pure_pursuit"] = "pure_pursuit"
+    rate_hz: float = Field(10.0, gt=0, le=1000)
+    lookahead_time: NonNegFloat = Field(0.8, description="look-ahead distance per unit speed [s]")
+    lookahead_min: PositiveFloat = Field(4.0, description="shortest look-ahead distance [m]")
+    k_speed: NonNegFloat = Field(1.0, description="speed error gain [1/s]")
+
+
 CONTROLLER_SECTIONS: dict[str, type[Section]] = {
     "unicycle": UnicycleControllerConfig,
     "twist_tracker": TwistTrackerConfig,
     "se3": SE3ControllerConfig,
     "tvlqr": TVLQRControllerConfig,
+    "lqr": LQRCarControllerConfig,
+    "pure_pursuit": PurePursuitControllerConfig,
 }
 ControllerConfig = tagged(*CONTROLLER_SECTIONS.values(), default="unicycle")
 
@@ -315,11 +410,46 @@ class NavFoMPolicyConfig(Section):
         return value
 
 
+class RemotePolicyConfig(Section):
+    """A NavFoM policy server (``navlab serve``) over HTTP, as the paper deploys NavFoM (``lab.policies.remote``).
+
+    Each episode is one server-side session (history and BATS live there). Frames travel as JPEG (the paper's
+    "compressed observations") or lossless PNG. Without ``url`` the policy serves ``local`` on loopback in
+    this process, so the whole HTTP path runs on one machine.
+    """
+
+    type: Literal["remote"] = "remote"
+    url: str | None = Field(None, description="server base URL, e.g. http://gpu-box:8000; null: serve `local`")
+    token_env: str = Field("NAVLAB_TOKEN", min_length=1, description="environment variable holding the bearer token")
+    token_file: str | None = Field(None, description="file holding the bearer token (wins over token_env)")
+    timeout_s: PositiveFloat = Field(10.0, le=600, description="per attempt: connect and read [s]")
+    retries: int = Field(3, ge=0, le=10, description="retries after a refused or timed-out attempt")
+    backoff_s: NonNegFloat = Field(0.25, le=60, description="wait before the first retry, doubling after [s]")
+    encoding: Literal["jpeg", "png"] = Field("jpeg", description="frame codec: jpeg (lossy) or png (lossless)")
+    jpeg_quality: int = Field(90, ge=1, le=100)
+    local: NavFoMPolicyConfig = Field(default_factory=NavFoMPolicyConfig, description="the model served when no url")
+
+    @field_validator("url")
+    @classmethod
+    def _http_url(cls, value: str | None) -> str | None:
+        if value is not None and not value.startswith(("http://", "https://")):
+            raise ValueError(f"must start with http:// or https://, got {value!r}")
+        return value.rstrip("/") if value else value
+
+    @field_validator("token_file")
+    @classmethod
+    def _token_file_exists(cls, value: str | None) -> str | None:
+        if value is not None and not Path(value).is_file():
+            raise ValueError(f"no such token file {value!r}")
+        return value
+
+
 PolicyConfig = tagged(
     ExpertPolicyConfig,
     ConstantVelocityPolicyConfig,
     RandomPolicyConfig,
     NavFoMPolicyConfig,
+    RemotePolicyConfig,
     default="expert",
 )
 
@@ -355,7 +485,110 @@ class ObjectGoalTaskConfig(Section):
     require_stop: bool = True
 
 
-TaskConfig = tagged(PointGoalTaskConfig, ObjectGoalTaskConfig, default="object_goal")
+class DrivingTaskConfig(Section):
+    """Drive a highway-env scenario for its duration without collision or leaving the road (``lab.tasks.driving``).
+
+    Success is the scene's ``duration`` driven without either; the episode record adds open-loop L2 and
+    collision rates of the plans against the expert, and a PDM-style closed-loop score (``lab.metrics.driving``).
+    """
+
+    type: Literal["driving"] = "driving"
+    progress_window: PositiveFloat = Field(4.0, le=4.0, description="window of the ego-progress ratio [s]")
+    comfort_warmup: NonNegFloat = Field(
+        2.0, le=10.0, description="first seconds left out of comfort (highway-env's start state settling) [s]"
+    )
+
+
+class VLNTaskConfig(Section):
+    """Follow a route instruction through the apartment, R2R / VLN-CE style (``lab.tasks.vln``)."""
+
+    type: Literal["vln"] = "vln"
+    success_radius: PositiveFloat = Field(3.0, description="geodesic distance to the route's end [m] (VLN-CE: 3)")
+    min_length: PositiveFloat = Field(5.0, description="shortest route [m]")
+    max_length: PositiveFloat = Field(20.0, description="longest route [m]")
+    rooms: tuple[Annotated[int, Field(ge=2, le=8)], Annotated[int, Field(ge=2, le=8)]] = Field(
+        (2, 4), description="rooms a route runs through: min, max"
+    )
+    landmark_probability: float = Field(0.7, ge=0, le=1, description="chance a room passed adds a landmark")
+    require_stop: bool = True
+
+    @model_validator(mode="after")
+    def _ranges(self) -> VLNTaskConfig:
+        if self.max_length <= self.min_length:
+            raise ValueError(f"max_length must exceed min_length ({self.min_length})")
+        if self.rooms[1] < self.rooms[0]:
+            raise ValueError(f"rooms: max {self.rooms[1]} is below min {self.rooms[0]}")
+        return self
+
+
+class ObjectSearchTaskConfig(Section):
+    """Find an object named in open vocabulary, out of sight at the start (``lab.tasks.object_search``)."""
+
+    type: Literal["object_search"] = "object_search"
+    target: str | None = Field(None, description='e.g. "blue couch", "large bookcase"; null: a random object')
+    success_radius: PositiveFloat = Field(1.0, description="distance to the object's footprint [m]")
+    min_distance: NonNegFloat = Field(3.0, description="minimum geodesic start-goal distance [m]")
+    view_range: float = Field(5.0, gt=0.5, le=30.0, description="farthest an object counts as seen [m]")
+    hidden_start: bool = Field(True, description="no matching object in view from the start")
+    color_probability: float = Field(0.8, ge=0, le=1, description="chance a random target is named with colour")
+    require_stop: bool = True
+
+
+class TrackingTaskConfig(Section):
+    """Follow a walking person, among look-alike distractors (``lab.tasks.tracking``)."""
+
+    type: Literal["tracking"] = "tracking"
+    shirt: str | None = Field(None, description='the target\'s shirt colour, e.g. "blue"; null: random')
+    distractors: int = Field(2, ge=0, le=6, description="other people walking about")
+    hard: bool = Field(False, description="distractors wear the target's shirt colour")
+    speed: tuple[PositiveFloat, PositiveFloat] = Field(
+        (0.4, 0.5), description="walking speed range [m/s] (a slow walk about a flat; a 0.7 m/s base needs margin)"
+    )
+    band: tuple[NonNegFloat, PositiveFloat] = Field((1.0, 3.0), description="following distance band [m]")
+    follow_distance: PositiveFloat = Field(1.3, description="distance the expert keeps behind the target [m]")
+    view_range: float = Field(6.0, gt=0.5, le=30.0, description="farthest the target counts as in view [m]")
+
+    @model_validator(mode="after")
+    def _bands(self) -> TrackingTaskConfig:
+        if self.band[1] <= self.band[0]:
+            raise ValueError(f"band: max {self.band[1]} must exceed min {self.band[0]}")
+        if self.speed[1] < self.speed[0]:
+            raise ValueError(f"speed: max {self.speed[1]} is below min {self.speed[0]}")
+        if not self.band[0] <= self.follow_distance <= self.band[1]:
+            raise ValueError(f"follow_distance must lie in the band {self.band}")
+        return self
+
+
+class UavVlnTaskConfig(Section):
+    """Fly to a landmark of the city named in an instruction and land on it (``lab.tasks.uav_vln``)."""
+
+    type: Literal["uav_vln"] = "uav_vln"
+    target: str | None = Field(None, description='e.g. "red tower"; null: a random landmark')
+    success_radius: PositiveFloat = Field(5.0, description="3-D geodesic distance to the landing point [m]")
+    min_distance: NonNegFloat = Field(20.0, description="minimum geodesic start-goal distance [m]")
+    max_distance: PositiveFloat = Field(150.0, description="maximum geodesic start-goal distance [m]")
+    altitude: tuple[NonNegFloat, NonNegFloat] = Field((2.0, 8.0), description="start altitude band [m]")
+    hover: float = Field(2.5, gt=0.5, le=10.0, description="landing point above the landmark's top [m]")
+    landmark_probability: float = Field(0.5, ge=0, le=1, description="chance the route passes another landmark")
+    require_stop: bool = True
+
+    @model_validator(mode="after")
+    def _distances(self) -> UavVlnTaskConfig:
+        if self.max_distance <= self.min_distance:
+            raise ValueError(f"max_distance must exceed min_distance ({self.min_distance})")
+        return self
+
+
+TaskConfig = tagged(
+    PointGoalTaskConfig,
+    ObjectGoalTaskConfig,
+    DrivingTaskConfig,
+    VLNTaskConfig,
+    ObjectSearchTaskConfig,
+    TrackingTaskConfig,
+    UavVlnTaskConfig,
+    default="object_goal",
+)
 
 # ---------------------------------------------------------------------------------------------- loop
 
@@ -367,8 +600,33 @@ class RunnerConfig(Section):
     control_hz: float | None = Field(None, gt=0, le=1000, description="null: the controller's rate")
     max_time_s: PositiveFloat = Field(90.0, description="episode timeout [s]")
     stuck_time_s: PositiveFloat = Field(10.0, description="window of the stuck test [s]")
-    stuck_distance: NonNegFloat = Field(0.15, description="moving less than this in the window is stuck [m]")
+    stuck_distance: NonNegFloat = Field(
+        0.15, description="staying this close to where the window began, all through it, is stuck [m]"
+    )
     end_on_collision: bool = False
+
+
+class ExecutionConfig(Section):
+    """How plans reach the body (``lab.runner.planning``).
+
+    ``sync``: the policy answers at once, in zero simulated time (the idealised loop). ``async`` (DESIGN.md): the
+    body keeps tracking its current reference while a plan is computed from an observation taken at ``t_obs``;
+    the plan takes over at the first control tick at or after ``t_obs + latency_s + jitter`` and is re-timed
+    from the state then. One request is in flight at a time; a planning tick that finds one still in flight is
+    skipped. ``auto``: async for a ``remote`` policy or any injected latency, jitter or loss, else sync.
+    """
+
+    mode: Literal["auto", "sync", "async"] = "auto"
+    latency_s: NonNegFloat = Field(0.0, le=10.0, description="injected observation-to-plan delay, simulated [s]")
+    jitter_s: NonNegFloat = Field(0.0, le=10.0, description="extra delay per request, uniform in [0, jitter_s] [s]")
+    loss: float = Field(0.0, ge=0, le=1, description="probability a request is dropped (its plan never arrives)")
+    seed: int = Field(0, ge=0, description="seed of the jitter and loss draws (mixed with the episode seed)")
+
+    @model_validator(mode="after")
+    def _sync_is_ideal(self) -> ExecutionConfig:
+        if self.mode == "sync" and (self.latency_s or self.jitter_s or self.loss):
+            raise ValueError("latency_s, jitter_s and loss need mode async (or auto); sync plans in zero time")
+        return self
 
 
 class TimingConfig(Section):
@@ -402,6 +660,7 @@ class ExperimentConfig(Section):
     policy: PolicyConfig = Field(default_factory=ExpertPolicyConfig)
     task: TaskConfig = Field(default_factory=ObjectGoalTaskConfig)
     runner: RunnerConfig = Field(default_factory=RunnerConfig)
+    execution: ExecutionConfig = Field(default_factory=ExecutionConfig)
     timing: TimingConfig = Field(default_factory=TimingConfig)
     output: OutputConfig = Field(default_factory=OutputConfig)
 

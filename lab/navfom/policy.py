@@ -25,9 +25,11 @@ class NavFoMPolicy:
         family: the body's family; selects ``alpha_task`` and the valid dims of the output.
         seed: the episode seed (drives BATS's Bernoulli draws; the weights come from the checkpoint or
             ``cfg.init_seed``, never from the episode).
+        model: an already loaded model to use instead of loading one (the policy server shares one model
+            between its sessions); ``cfg.checkpoint`` and ``cfg.preset`` are then ignored.
     """
 
-    def __init__(self, cfg: NavFoMPolicyConfig, family: Family, seed: int) -> None:
+    def __init__(self, cfg: NavFoMPolicyConfig, family: Family, seed: int, model=None) -> None:
         import torch
 
         from lab.navfom.model import NavFoM
@@ -37,7 +39,9 @@ class NavFoMPolicy:
         self.cfg = cfg
         self.family = family
         self.seed = seed
-        if cfg.checkpoint is not None:
+        if model is not None:
+            self.model = model
+        elif cfg.checkpoint is not None:
             try:
                 self.model = NavFoM.from_pretrained(cfg.checkpoint)
             except (OSError, ValueError) as exc:

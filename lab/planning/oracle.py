@@ -26,6 +26,8 @@ class GoalOracle:
         success_radius: [m].
         stop_margin: [m] how far inside the success radius the expert aims.
         preferred_clearance: [m] below this clearance the expert's path cost rises.
+        spl_to_region: SPL's ``l`` is the distance into the success region (an object goal, whose goal is the
+            region it can be seen from) rather than to the target itself (a point goal).
     """
 
     def __init__(
@@ -38,8 +40,10 @@ class GoalOracle:
         success_radius: float,
         stop_margin: float = 0.3,
         preferred_clearance: float = 0.5,
+        spl_to_region: bool = False,
     ) -> None:
         self.grid = grid
+        self.spl_to_region = spl_to_region
         self.success_radius = success_radius
         self.free = free_space(clearance, robot_radius)
         keep = self.free[target_cells[:, 0], target_cells[:, 1]]
@@ -79,5 +83,8 @@ class GoalOracle:
         return self.target.path(xy)
 
     def shortest_path_length(self, xy: np.ndarray) -> float:
-        """Length [m] of the shortest path from ``xy`` into the success region (SPL's ``l``)."""
-        return max(self.distance(xy) - self.success_radius, 0.0)
+        """SPL's ``l`` [m] (Anderson et al. 2018): the shortest-path distance from ``xy`` to the goal, which is
+        the target (a point goal, as Habitat and VLN-CE measure it) or, with ``spl_to_region``, the success
+        region (an object goal, as Habitat's ObjectNav measures it to the object's view points)."""
+        d = self.distance(xy)
+        return max(d - self.success_radius, 0.0) if self.spl_to_region else d

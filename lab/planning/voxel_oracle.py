@@ -86,5 +86,5 @@ class VoxelGoalOracle:
         return path[: inside[0] + 2] if inside else path
 
     def shortest_path_length(self, xyz: np.ndarray) -> float:
-        """Length [m] of the shortest path from ``xyz`` into the success region (SPL's ``l``)."""
-        return max(self.distance(xyz) - self.success_radius, 0.0)
+        """SPL's ``l`` [m] (Anderson et al. 2018): the shortest-path distance from ``xyz`` to the goal point."""
+        return self.distance(xyz)

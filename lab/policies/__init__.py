@@ -13,6 +13,7 @@ POLICIES.register_lazy("expert", "lab.policies.expert:ExpertPolicy")
 POLICIES.register_lazy("constant_velocity", "lab.policies.baselines:ConstantVelocityPolicy")
 POLICIES.register_lazy("random", "lab.policies.baselines:RandomPolicy")
 POLICIES.register_lazy("navfom", "lab.navfom.policy:NavFoMPolicy")
+POLICIES.register_lazy("remote", "lab.policies.remote:RemotePolicy")
 
 
 def make(cfg: Any, family: Family, seed: int) -> Policy:

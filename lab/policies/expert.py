@@ -1,5 +1,8 @@
 """The expert: follows the oracle's clearance-aware shortest path, 8 waypoints at a time.
 
+An oracle that offers ``expert_waypoints(t)`` (the driving task's: 8 future poses at 0.5 s from highway-env's
+IDM + MOBIL models) plans by itself; the expert then only expresses its world poses in the body frame.
+
 Like the paper's discrete-action data it turns on the spot when the path lies far off its heading
 (yaw steps of 15 degrees per waypoint), and it returns the all-zero stop plan inside the goal region.
 """
@@ -39,6 +42,9 @@ class ExpertPolicy:
         assert self.oracle is not None, "reset() first"
         pose = observation.pose
         valid = VALID_DIMS[self.family]
+        if hasattr(self.oracle, "expert_waypoints"):  # an oracle that plans itself (driving: IDM + MOBIL)
+            world = self.oracle.expert_waypoints(observation.t)
+            return Waypoints(pose.to_body(world), valid, pose, observation.t)
         here = pose.as_array()[:3] if valid[2] else pose.xy
         path = self.oracle.path(here)
         if len(path) <= 1 or self.oracle.at_goal(here):

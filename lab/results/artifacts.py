@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -73,6 +74,9 @@ def plot_topdown(rec: EpisodeRecord, path: Path) -> None:
         ax.plot(g[0], g[1], marker="*", color="#2ca02c", ms=12)
     sp = info["shortest_path"]
     ax.plot(sp[:, 0], sp[:, 1], ":", color="#2ca02c", lw=1.2, label="shortest path")
+    route = info.get("reference_path")
+    if route is not None and len(route):  # the task's own reference (a VLN route, a followed person's walk)
+        ax.plot(route[:, 0], route[:, 1], "-.", color="#9467bd", lw=1.2, label="reference path")
     for plan in rec.plans:
         ax.plot(plan[:, 0], plan[:, 1], ".", color="#ff7f0e", ms=1.5, alpha=0.6)
     if rec.arrays:
@@ -86,8 +90,9 @@ def plot_topdown(rec: EpisodeRecord, path: Path) -> None:
     ax.plot(start.x, start.y, "o", color="#1f77b4", ms=6, label="start")
     ax.arrow(start.x, start.y, 0.4 * np.cos(start.yaw), 0.4 * np.sin(start.yaw), head_width=0.12, color="#1f77b4")
     m = rec.metrics
+    instruction = "\n".join(textwrap.wrap(f"episode {rec.index}: {rec.instruction}", 110))  # long VLN texts
     ax.set_title(
-        f"episode {rec.index}: {rec.instruction}\n{rec.outcome.value}  SPL {m.get('spl', 0):.2f}  "
+        f"{instruction}\n{rec.outcome.value}  SPL {m.get('spl', 0):.2f}  "
         f"track RMSE {100 * m.get('track_rmse_pos', 0):.1f} cm",
         fontsize=8,
     )

@@ -20,10 +20,11 @@ from lab import policies, tasks
 from lab.config.schema import CONTROLLER_SECTIONS, ExperimentConfig
 from lab.metrics.navigation import ndtw, path_length, spl
 from lab.metrics.tracking import tracking_metrics
-from lab.policies.base import PolicyError
+from lab.policies.base import PolicyError, PolicyUnreachableError
+from lab.runner.planning import SETTLE_S, make_planner, stop_here
 from lab.tasks.base import BodySpec, TaskSetupError
 from lab.timing import parameterize
-from lab.types import ALPHA_TASK, VALID_DIMS, Observation, Outcome, RobotState
+from lab.types import ALPHA_TASK, VALID_DIMS, WAYPOINT_DT, Observation, Outcome, RobotState
 
 
 @dataclass
@@ -54,6 +55,7 @@ class _StepLog:
     fallbacks: int = 0
     start_clipped: int = 0
     plan_ms: list[float] = field(default_factory=list)
+    plan_t: list[float] = field(default_factory=list)  # [s] observation time of every plan
     render_s: float = 0.0
     status: dict[str, int] = field(default_factory=dict)
     stopped: bool = False
@@ -125,32 +127,51 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
     log.record(state, state.pose.as_array(), False)
     task.update(state)
     reference = None
+    # Sync: plan in zero simulated time (as ever). Async (latency, a remote policy): see lab.runner.planning.
+    planner = make_planner(cfg.execution, cfg.policy.type, policy, steps_per_plan, dt, seed)
+    unreachable: tuple[str, float] | None = None  # (why, time to end) once the policy cannot be reached
     for step in range(max_steps):
-        if step % steps_per_plan == 0:
+        if planner.wants_observation(step):
             t_render = time.perf_counter()
             frames = scene.render(robot.rig, state.pose)
             log.render_s += time.perf_counter() - t_render
             if record_video:
                 rec.frames.append(np.concatenate([f.rgb for f in frames], axis=1))
             obs = Observation(state.t, frames, task.instruction, robot.rig, state.pose, robot.family, state.velocity)
-            try:
-                plan = policy.act(obs)
-            except PolicyError as exc:
-                rec.outcome, rec.reason = Outcome.POLICY_ERROR, str(exc)
-                break
+            planner.submit(step, obs)
+        arrival = planner.poll(step, state.t)
+        if arrival is not None and isinstance(arrival.error, PolicyUnreachableError):
+            # No server: brake to rest from the state now, hold, then end the episode saying why.
+            reference = stop_here(state, robot, cfg.timing)
+            unreachable = (str(arrival.error), reference.t_end + SETTLE_S)
+            if hasattr(controller, "set_reference"):
+                controller.set_reference(reference)
+        elif arrival is not None and arrival.error is not None:
+            rec.outcome, rec.reason = Outcome.POLICY_ERROR, str(arrival.error)
+            break
+        elif arrival is not None:
+            plan = arrival.plan
             rec.plans.append(plan.world())
+            log.plan_t.append(plan.t_obs)
             if plan.is_stop():
-                log.stopped = True
-                inside = task.in_goal(task.where(state.pose))
-                rec.outcome = Outcome.SUCCESS if inside else Outcome.STOPPED_OUTSIDE
-                rec.reason = "stop plan inside the goal" if inside else "stop plan outside the goal"
-                break
+                verdict = task.verdict(state, "stop") if hasattr(task, "verdict") else _stop_verdict(task, state)
+                if verdict is not None:
+                    log.stopped = True
+                    rec.outcome, rec.reason = verdict
+                    break
+                # The task lets the episode go on (a follower waiting for its target): brake and hold.
             t_plan = time.perf_counter()
-            reference = parameterize(plan, state, robot.limits, cfg.timing, max_reach=max_reach)
+            reference = parameterize(
+                plan, state, robot.limits, cfg.timing, max_reach=max_reach, waypoint_dt=WAYPOINT_DT[robot.family]
+            )
             log.count_plan(reference, 1e3 * (time.perf_counter() - t_plan))
+            planner.log.applied(state.t, reference)
             if hasattr(controller, "set_reference"):  # controllers that plan over the whole reference
                 controller.set_reference(reference)
-        assert reference is not None  # step 0 always plans
+        if reference is None:  # async: before the first plan arrives the body holds its start at rest
+            reference = stop_here(state, robot, cfg.timing)
+            if hasattr(controller, "set_reference"):
+                controller.set_reference(reference)
         robot.apply(controller.command(state, reference.sample(state.t)))
         robot.advance(dt)
         scene.step_world(state.t + dt)
@@ -169,18 +190,42 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
         if not task.require_stop and task.in_goal(task.where(state.pose)):
             rec.outcome, rec.reason = Outcome.SUCCESS, "entered the goal region"
             break
-        if len(log.executed) > stuck_steps:
-            moved = float(np.linalg.norm(log.executed[-1][: task.dims] - log.executed[-1 - stuck_steps][: task.dims]))
+        if unreachable is not None and state.t >= unreachable[1]:  # braked and held: end, saying why
+            rec.outcome, rec.reason = Outcome.POLICY_UNREACHABLE, f"{unreachable[0]}; stopped safely"
+            break
+        if len(log.executed) > stuck_steps and (step + 1) % steps_per_plan == 0:
+            # Stuck: the body stayed near where it was a window ago all through the window. Not the net
+            # displacement alone, which a body exploring into a dead end and back (or round a loop) also zeroes.
+            window = np.asarray(log.executed[-1 - stuck_steps :])[:, : task.dims]
+            moved = float(np.max(np.linalg.norm(window - window[0], axis=1)))
             if moved < cfg.runner.stuck_distance:
                 rec.outcome = Outcome.STUCK
-                rec.reason = f"moved {moved:.2f} m in the last {cfg.runner.stuck_time_s:g} s"
+                rec.reason = f"stayed within {moved:.2f} m for the last {cfg.runner.stuck_time_s:g} s"
                 break
     else:
         rec.reason = f"no stop within {cfg.runner.max_time_s} s"
+        verdict = task.verdict(state, "time_up") if hasattr(task, "verdict") else None
+        if verdict is not None:  # tasks that end by time (following a target): the task judges the end
+            rec.outcome, rec.reason = verdict
 
+    planner.close()
     rec.metrics, rec.arrays = _metrics(rec, log, task, robot, time.perf_counter() - wall_start)
+    rec.metrics.update(planner.metrics())  # requests, losses, measured policy latency (mean, p50, p99)
+    rec.arrays.update(planner.log.arrays())
     rec.scene_info = _scene_info(scene, task)
     return rec
+
+
+def _stop_verdict(task: Any, state: RobotState) -> tuple[Outcome, str]:
+    """The default rule on a stop plan: success inside the goal region, else stopped outside."""
+    if task.in_goal(task.where(state.pose)):
+        return Outcome.SUCCESS, "stop plan inside the goal"
+    return Outcome.STOPPED_OUTSIDE, "stop plan outside the goal"
+
+
+def _reference_path(task: Any, oracle: Any, start: np.ndarray) -> np.ndarray:
+    """nDTW's reference: the task's own (a VLN instruction's route) when it has one, else the shortest path."""
+    return task.reference_path() if hasattr(task, "reference_path") else oracle.shortest_path(start)
 
 
 def _metrics(rec: EpisodeRecord, log: _StepLog, task: Any, robot: Any, wall: float):
@@ -199,10 +244,11 @@ def _metrics(rec: EpisodeRecord, log: _StepLog, task: Any, robot: Any, wall: flo
         "oracle_success": float(task.min_distance_seen <= task.success_radius),
         "spl": spl(success, shortest, walked),
         "navigation_error": task.distance_to_goal(executed[-1, :dims]),
-        "ndtw": ndtw(oracle.shortest_path(start), executed[:, :dims]),
+        "ndtw": ndtw(_reference_path(task, oracle, start), executed[:, :dims]),
         "path_length": walked,
         "shortest_path": shortest,
         "collisions": float(log.collisions),
+        "collided": float(log.collisions > 0),  # its mean over episodes is the collision rate CR
         "collision_steps": float(np.sum(log.contact)),
         "track_rmse_pos": track.rmse_pos,
         "track_max_pos": track.max_pos,
@@ -218,7 +264,7 @@ def _metrics(rec: EpisodeRecord, log: _StepLog, task: Any, robot: Any, wall: flo
         "stopped": float(log.stopped),
     }
     if hasattr(task, "episode_metrics"):  # task-specific figures (driving scores, tracking ratios, ...)
-        metrics.update(task.episode_metrics(t, executed, rec.plans))
+        metrics.update(task.episode_metrics(t, executed, rec.plans, log.plan_t))
     arrays = {"t": t, "executed": executed, "reference": ref, "collision": np.asarray(log.contact)}
     return metrics, arrays
 
@@ -235,5 +281,6 @@ def _scene_info(scene: Any, task: Any) -> dict[str, Any]:
         "success_radius": task.success_radius,
         "goal_distance": oracle.target.distance if hasattr(oracle, "target") else None,  # 2-D field only
         "shortest_path": oracle.shortest_path(task.where(task.start)),
+        "reference_path": task.reference_path() if hasattr(task, "reference_path") else None,
         "start": task.start,
     }

@@ -14,13 +14,24 @@ COLUMNS = (
     ("spl", "SPL", 1.0, "{:.3f}"),
     ("navigation_error", "NE (m)", 1.0, "{:.2f}"),
     ("ndtw", "nDTW", 1.0, "{:.3f}"),
+    ("tracking_rate", "TR", 100.0, "{:.0f}%"),
     ("collisions", "collisions", 1.0, "{:.2f}"),
+    ("collided", "CR", 100.0, "{:.0f}%"),
+    ("pdms", "PDMS", 1.0, "{:.3f}"),  # driving (lab.metrics.driving): PDM-style score and its sub-scores
+    ("nc", "NC", 1.0, "{:.3f}"),
+    ("dac", "DAC", 1.0, "{:.3f}"),
+    ("ttc", "TTC", 1.0, "{:.3f}"),
+    ("ep", "EP", 1.0, "{:.3f}"),
+    ("comfort", "C", 1.0, "{:.3f}"),
+    ("ol_l2_avg", "L2 1-3 s (m)", 1.0, "{:.2f}"),
+    ("ol_col_avg", "plan collisions 1-3 s", 100.0, "{:.1f}%"),
     ("track_rmse_pos", "track RMSE (cm)", 100.0, "{:.1f}"),
     ("track_max_pos", "track max (cm)", 100.0, "{:.1f}"),
     ("track_rmse_yaw", "yaw RMSE (deg)", 57.29577951308232, "{:.1f}"),
     ("timing_fallbacks", "fallbacks", 1.0, "{:.1f}"),
     ("sim_time", "episode time (s)", 1.0, "{:.1f}"),
     ("real_time_factor", "RTF", 1.0, "{:.1f}x"),
+    ("render_ms_per_plan", "render (ms/plan)", 1.0, "{:.1f}"),
 )
 
 

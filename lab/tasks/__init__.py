@@ -11,6 +11,11 @@ from lab.registry import Registry
 TASKS: Registry[Any] = Registry("task")
 TASKS.register_lazy("point_goal", "lab.tasks.point_goal:PointGoalTask")
 TASKS.register_lazy("object_goal", "lab.tasks.object_goal:ObjectGoalTask")
+TASKS.register_lazy("driving", "lab.tasks.driving:DrivingTask")
+TASKS.register_lazy("vln", "lab.tasks.vln:VLNTask")
+TASKS.register_lazy("object_search", "lab.tasks.object_search:ObjectSearchTask")
+TASKS.register_lazy("tracking", "lab.tasks.tracking:TrackingTask")
+TASKS.register_lazy("uav_vln", "lab.tasks.uav_vln:UavVlnTask")
 
 
 def make(cfg: Any, scene: Any, body: Any, rng: np.random.Generator) -> Any:

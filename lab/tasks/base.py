@@ -8,20 +8,22 @@ from dataclasses import dataclass
 import numpy as np
 
 from lab.planning import GoalOracle
-from lab.types import VALID_DIMS, Family, Pose, RobotState
+from lab.types import VALID_DIMS, Family, Pose, Rig, RobotState
 
 
 @dataclass(frozen=True)
 class BodySpec:
-    """What a task needs to know of the body: its clearance radius [m] and its family (a UAV's goals and
-    distances are 3-D)."""
+    """What a task needs to know of the body: its clearance radius [m], its family (a UAV's goals and
+    distances are 3-D) and its camera rig (what it can see, for tasks that judge visibility: object search,
+    target tracking; None: a single default front camera)."""
 
     radius: float
     family: Family = Family.INDOOR
+    rig: Rig | None = None
 
     @classmethod
     def of(cls, robot) -> BodySpec:
-        return cls(float(robot.radius), robot.family)
+        return cls(float(robot.radius), robot.family, getattr(robot, "rig", None))
 
     @property
     def dims(self) -> int:

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 from lab.config.schema import ObjectGoalTaskConfig
-from lab.planning import GoalOracle
 from lab.tasks import TASKS
 from lab.tasks.base import BodySpec, GoalTask, TaskSetupError
+from lab.tasks.targets import object_goal_oracle
 from lab.types import SceneObject
 
 
@@ -32,14 +32,9 @@ class ObjectGoalTask(GoalTask):
             candidates = list(scene.find_objects(label))
         self.targets: list[SceneObject] = candidates
         self.label = label
-        grid = scene.occupancy
-        xs, ys = grid.cell_centres()
-        pts = np.stack([xs, ys], axis=-1)
-        dist = np.min([o.footprint_distance(pts) for o in candidates], axis=0)
-        # Sources: free cells close to the footprint, starting at their distance to it.
-        near = dist <= robot_radius + 3 * grid.resolution
-        cells = np.argwhere(near)
-        self._oracle = GoalOracle(grid, scene.clearance_map, robot_radius, cells, dist[near], cfg.success_radius)
+        # Sources: free cells close to a footprint, at their distance to it along the floor (not through the wall
+        # a piece stands against: the next room is not "next to" it).
+        self._oracle = object_goal_oracle(scene, candidates, robot_radius, cfg.success_radius)
         if not self._oracle.reachable:
             raise TaskSetupError(f"'{label}' is not reachable in scene {scene.seed}")
         self.start = self._sample_start(scene, robot_radius, rng, cfg.min_distance, 1e9)

@@ -28,6 +28,7 @@ from lab.timing.path import (
     start_vector,
 )
 from lab.timing.reference import TimedReference
+from lab.timing.timed import timed_reference
 from lab.types import Limits, RobotState, Waypoints
 
 # toppra sees the acceleration limits this much tighter: between its sub-samples the sampled acceleration
@@ -118,6 +119,7 @@ def parameterize(
     cfg: TimingConfig | None = None,
     *,
     max_reach: float | None = None,
+    waypoint_dt: float | None = None,
 ) -> TimedReference:
     """Time a plan from the robot's current state to rest at its last waypoint, within ``limits``.
 
@@ -128,6 +130,9 @@ def parameterize(
         cfg: grid size, yaw length [m/rad], reach [m] and sample step [s]; defaults when None.
         max_reach: [m] waypoints farther from the robot are pulled in; overrides ``cfg.max_reach``. When both
             are None, :func:`lab.timing.path.default_reach` (loosest family matching ``waypoints.valid``).
+        waypoint_dt: [s] when given, the waypoints are poses at ``t_obs + k * waypoint_dt`` (driving data, see
+            ``lab.types.WAYPOINT_DT``) and the reference passes them at those instants
+            (:func:`lab.timing.timed.timed_reference`, status ``"timed"``) instead of toppra's time-optimal timing.
 
     Returns:
         A :class:`TimedReference` with status ``"toppra"``, ``"fallback:<reason>"`` or ``"stop"``, and flags
@@ -145,6 +150,8 @@ def parameterize(
     reach = max_reach or cfg.max_reach
     if reach is None or not reach > 0:  # also a NaN or negative reach from a buggy caller
         reach = default_reach(waypoints.valid)
+    if waypoint_dt is not None:
+        return timed_reference(waypoints, state, limits, cfg, waypoint_dt, reach)
     points, repairs = prepare_points(waypoints, pose, reach, cfg.yaw_length)
     flags += repairs
     if is_short(points, cfg.yaw_length):

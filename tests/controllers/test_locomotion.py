@@ -6,7 +6,19 @@ import numpy as np
 import pytest
 
 from controllers.legged.leg_kinematics import foot_jacobians, foot_positions, nominal_feet, standing_joint_angles
-from controllers.legged.locomotion import A1_MASS, STANCE_FEEDBACK, G, TrotController, TrotSchedule, lift, min_jerk
+from controllers.legged.locomotion import (
+    A1_MASS,
+    MAX_STEP,
+    REACH,
+    STANCE_FEEDBACK,
+    G,
+    TrotController,
+    TrotSchedule,
+    lift,
+    min_jerk,
+    tilt_of,
+    tilt_powers,
+)
 from lab.config.schema import QuadrupedRobotConfig
 
 CFG = QuadrupedRobotConfig(fidelity="multibody")
@@ -24,11 +36,20 @@ def to_cycle_start(ctrl: TrotController, v=(0.0, 0.0, 0.0), w=(0.0, 0.0, 0.0), c
         tick(ctrl, v, w)
 
 
-def tick(ctrl: TrotController, v=(0.0, 0.0, 0.0), w=(0.0, 0.0, 0.0), n: int = 1):
-    """``n`` ticks with the trunk level, at world velocity ``v`` and angular velocity ``w``; the last output."""
+def tick(ctrl: TrotController, v=(0.0, 0.0, 0.0), w=(0.0, 0.0, 0.0), n: int = 1, rot=None):
+    """``n`` ticks with the trunk at ``rot`` (None: level), world velocity ``v``, angular velocity ``w``; the last
+    output."""
+    rot = np.eye(3) if rot is None else rot
     for _ in range(n):
-        out = ctrl.update(np.eye(3), np.asarray(v, float), np.asarray(w, float), Q_STAND)
+        out = ctrl.update(rot, np.asarray(v, float), np.asarray(w, float), Q_STAND)
     return out
+
+
+def tilted(roll: float, pitch: float, yaw: float = 0.0) -> np.ndarray:
+    """``Rz(yaw) Ry(pitch) Rx(roll)``."""
+    cy, sy = np.cos(yaw), np.sin(yaw)
+    rz = np.array([[cy, -sy, 0.0], [sy, cy, 0.0], [0.0, 0.0, 1.0]])
+    return rz @ tilt_powers((roll, pitch), np.array([1.0]))[0]
 
 
 def test_blends_are_smooth_and_end_where_they_should():
@@ -83,6 +104,46 @@ def test_small_commands_and_noise_do_not_start_the_gait():
     ctrl = TrotController(CFG, DT)
     ctrl.set_command(0.01, 0.01, 0.03)  # below START_SPEED, START_YAW_RATE
     tick(ctrl, v=(0.02, 0.0, 0.0), n=200)
+    assert not ctrl.schedule.walking
+
+
+def test_gait_start_and_stop_have_hysteresis():
+    # A command hovering near zero (a tracker settling on its goal) must not start and stop the trot every half
+    # cycle: standing, 0.015 m/s (below START_SPEED) does not start it; trotting, a command flickering between
+    # 0.015 and 0 m/s keeps it going; it stops only after a whole quiet cycle, at a phase boundary.
+    ctrl = TrotController(CFG, DT)
+    ctrl.set_command(0.015, 0.0, 0.0)
+    tick(ctrl, n=300)
+    assert not ctrl.schedule.walking
+    ctrl.set_command(0.05, 0.0, 0.0)
+    tick(ctrl, n=10)
+    assert ctrl.schedule.walking
+    for k in range(40):  # 3.2 s of a command flickering every 40 ms
+        ctrl.set_command(0.015 if k % 2 == 0 else 0.0, 0.0, 0.0)
+        for _ in range(40):
+            tick(ctrl)
+            assert ctrl.schedule.walking
+    ctrl.set_command(0.0, 0.0, 0.0)
+    n = 0
+    while ctrl.schedule.walking:
+        tick(ctrl)
+        n += 1
+    assert 2 * HALF <= n <= 3 * HALF + 5 and ctrl.schedule.tick % HALF == 0
+    assert np.allclose(ctrl.target[:, :2], nominal_feet(CFG.base_height)[:, :2], atol=1e-9)  # every foot home
+
+
+def test_a_blip_restarts_the_settling_cycle():
+    ctrl = TrotController(CFG, DT)
+    ctrl.set_command(0.3, 0.0, 0.0)
+    tick(ctrl, n=200)
+    ctrl.set_command(0.0, 0.0, 0.0)
+    tick(ctrl, n=2 * HALF - 20)  # almost a quiet cycle ...
+    ctrl.set_command(0.0, 0.3, 0.0)  # ... then a blip of a lateral command: the ramp takes it over HOLD_SPEED
+    tick(ctrl, n=8)
+    ctrl.set_command(0.0, 0.0, 0.0)
+    tick(ctrl, n=2 * HALF - 40)
+    assert ctrl.schedule.walking
+    tick(ctrl, n=3 * HALF)
     assert not ctrl.schedule.walking
 
 
@@ -152,6 +213,63 @@ def test_joint_targets_reach_the_foot_targets():
     ctrl.set_command(0.4, 0.2, 0.5)
     q_des, _, _ = tick(ctrl, v=(0.3, 0.1, 0.0), n=321)
     assert np.abs(foot_positions(q_des) - ctrl.target).max() < 1e-9
+
+
+def test_attitude_feedback_turns_the_stance_targets_against_the_tilt():
+    roll, pitch = 0.05, -0.03
+    rot = tilted(roll, pitch, yaw=0.7)
+    assert tilt_of(rot) == pytest.approx((roll, pitch), abs=1e-12)
+    ctrl = TrotController(CFG, DT)  # standing: four stance feet, their attitude gain settled
+    q_des, v_des, _ = tick(ctrl, rot=rot, n=50)
+    k = CFG.multibody.attitude_gain
+    want = np.einsum("ij,lj->li", tilt_powers((roll, pitch), np.array([k]))[0], ctrl.target)
+    assert ctrl.sent == pytest.approx(want, abs=1e-12)
+    assert np.abs(foot_positions(q_des) - ctrl.sent).max() < 1e-9
+    # Rolled left side up: the left legs are shortened (their feet go up in the trunk frame), the right ones
+    # lengthened, and every foot is pushed left (k h sin(roll)), which rolls the trunk back.
+    rolled = TrotController(CFG, DT)
+    tick(rolled, rot=tilted(roll, 0.0), n=50)
+    dz = rolled.sent[:, 2] - rolled.target[:, 2]
+    left = rolled.target[:, 1] > 0
+    assert (dz[left] > 0.005).all() and (dz[~left] < -0.005).all()
+    assert (rolled.sent[:, 1] - rolled.target[:, 1] > 0.01).all()
+    # A roll rate gives the targets the matching rate k w x p, so the PD damps it.
+    q_des, v_des, _ = tick(ctrl, rot=rot, w=rot @ np.array([0.4, 0.0, 0.0]))
+    foot_rate = np.einsum("lij,lj->li", foot_jacobians(q_des), v_des)
+    assert foot_rate == pytest.approx(k * np.cross([0.4, 0.0, 0.0], ctrl.sent), abs=1e-3)  # (+ a slight slide)
+    # Off (attitude_gain 0), the targets are sent as they are.
+    off = TrotController(QuadrupedRobotConfig(fidelity="multibody", multibody={"attitude_gain": 0.0}), DT)
+    tick(off, rot=rot, n=50)
+    assert off.sent == pytest.approx(off.target, abs=1e-12)
+
+
+def test_attitude_gain_ramps_in_without_jumps():
+    # Trotting with the trunk tilted 3 deg: the sent foot targets move smoothly through every touchdown and
+    # lift-off (the gain ramps in after touchdown; a swing starts from the last target sent).
+    ctrl = TrotController(CFG, DT)
+    ctrl.set_command(0.5, 0.0, 0.0)
+    rot = tilted(0.05, 0.03)
+    tick(ctrl, v=(0.5, 0.0, 0.0), rot=rot, n=400)
+    jumps = []
+    for _ in range(4 * HALF):
+        before = ctrl.sent.copy()
+        tick(ctrl, v=(0.5, 0.0, 0.0), rot=rot)
+        jumps.append(np.abs(ctrl.sent - before).max())
+    step_at_touchdown = CFG.multibody.attitude_gain * 0.05 * CFG.base_height  # ~k theta h, 14 mm
+    assert max(jumps) < 0.004 < step_at_touchdown / 3  # swing feet move ~2.5 mm a tick at most
+
+
+def test_foot_targets_stay_in_reach():
+    # A body that does not follow a large command (stance feedback doubles the slide): stance feet stop at the
+    # edge of the reach instead of sliding on out of the leg's workspace, and the IK reaches every target.
+    ctrl = TrotController(CFG, DT)
+    ctrl.set_command(1.0, -0.5, 1.5)
+    home = nominal_feet(CFG.base_height)[:, :2]
+    for _ in range(6 * HALF):
+        q_des, v_des, _ = tick(ctrl)
+        off = (ctrl.target[:, :2] - home) / np.maximum(REACH, MAX_STEP)
+        assert (np.hypot(off[:, 0], off[:, 1]) <= 1 + 1e-9).all()
+        assert np.abs(foot_positions(q_des) - ctrl.sent).max() < 1e-9 and np.isfinite(v_des).all()
 
 
 def test_deterministic():

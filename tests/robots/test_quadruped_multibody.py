@@ -10,9 +10,11 @@ import pytest
 
 from controllers.legged import TwistTracker
 from controllers.legged.leg_kinematics import standing_joint_angles
+from lab.bench.track_quadruped import random_plans
 from lab.protocols import Embodiment
 from lab.testing import line, make_robot, track, turn
-from lab.types import Family, Outcome, Pose, TwistCommand
+from lab.timing import parameterize
+from lab.types import Family, Outcome, Pose, RobotState, TwistCommand
 from robots.quadruped.multibody import MultibodyQuadruped
 
 DT = 0.02  # [s] 50 Hz commands, as the twist tracker sends them
@@ -135,6 +137,67 @@ def test_small_shove_is_caught(robot):
     robot.shove((1.0, 0.0, 0.0))  # 1 m/s forward: the Raibert term steps under it
     s = drive(robot, TwistCommand(0.0), 2.0)[-1]
     assert robot.failure() is None and abs(robot.base_height() - 0.28) < 0.01 and s.speed < 0.1
+
+
+def test_sideways_shove_is_caught(robot):
+    robot.reset(Pose())
+    drive(robot, TwistCommand(0.0), 0.2)
+    robot.shove((0.0, 1.0, 0.0))  # 1 m/s sideways: the capture-point step and the attitude feedback catch it
+    s = drive(robot, TwistCommand(0.0), 2.0)[-1]
+    assert robot.failure() is None and s.speed < 0.1  # (the trunk-frame trot without them rolled over)
+
+
+def max_tilt(states) -> float:
+    """Largest |roll| or |pitch| [deg] over ``states``."""
+    return math.degrees(max(max(abs(s.pose.roll), abs(s.pose.pitch)) for s in states))
+
+
+def test_tracks_a_zig_zag_with_lateral_and_yaw_demands(robot, monkeypatch):
+    # Random plan 6 of the tracking bench: 8 indoor waypoints whose timed reference swings the body left and
+    # right at up to 0.45 m/s while yawing at up to 1.35 rad/s. The trunk-frame trot rolled about its diagonal
+    # support line a little more every step here and fell over at t = 2 s (98 cm RMSE).
+    ref = parameterize(random_plans(20)[6], RobotState(0.0, Pose(), (0.0, 0.0, 0.0), 0.0), robot.limits)
+    states = []
+    advance = robot.advance
+
+    def advance_and_record(dt: float) -> None:
+        advance(dt)
+        states.append(robot.state())
+
+    monkeypatch.setattr(robot, "advance", advance_and_record)
+    report = track(robot, TwistTracker(), ref)
+    print(report, f"max tilt {max_tilt(states):.1f} deg")
+    assert robot.failure() is None
+    assert report.metrics.rmse_pos < 0.05 and max_tilt(states) < 20  # measured: 1.4 cm, 7 deg
+
+
+# The twists the 50 Hz tracker sent in episode 1 of experiments/quadruped_multibody.yaml (the multibody A1 on
+# object-goal navigation), held 0.1 s each: a turn on the spot, a walk at up to 0.95 m/s with the command
+# jumping at every 2 Hz replan, then a slow-down near the goal while the plan turns (yaw rate to 2 rad/s).
+# The trunk-frame trot fell there at t = 6.1 s in closed loop; replayed open loop it tilts to 34 deg.
+EPISODE_TWISTS = (
+    (0, 0, 0), (0, 0, -0.26), (0, 0, -0.66), (0, 0, -1.01), (0, 0, -1.36), (0.01, 0, -1.35), (0, 0, -1.36),
+    (0.02, 0, -1.41), (0, 0.01, -1.27), (-0.01, 0, -1.31), (0, 0, -1.39), (0.09, -0.01, -0.62),
+    (0.22, 0.01, -0.41), (0.37, 0.03, -0.46), (0.5, 0.02, -0.79), (0.48, 0.04, -0.94), (0.59, 0, -1.11),
+    (0.55, -0.01, -0.78), (0.66, -0.02, -0.39), (0.79, -0.02, -0.09), (0.92, 0.01, 0.05), (0.75, -0.04, -0.01),
+    (0.86, -0.04, -0.02), (0.91, 0.02, 0.04), (0.93, 0.01, 0.03), (0.91, -0.01, 0), (0.68, -0.05, -0.15),
+    (0.85, -0.04, -0.1), (0.93, 0.08, 0.24), (0.95, 0.02, -0.07), (0.94, 0.03, -0.07), (0.4, 0.09, 0.15),
+    (0.47, 0.12, 0.46), (0.4, -0.01, 0.01), (0.58, -0.07, -0.33), (0.74, 0, -0.02), (0.43, -0.02, 0.11),
+    (0.53, 0.14, 0.42), (0.65, 0.17, 0.43), (0.86, 0.14, 0.29), (0.98, 0.08, 0.1), (0.48, 0.07, 0.11),
+    (0.57, 0.08, -0.24), (0.61, -0.07, -0.29), (0.82, -0.18, -0.34), (0.86, -0.08, -0.03), (0.33, -0.05, -0.74),
+    (0.3, -0.14, -0.45), (0.19, -0.15, -0.14), (0.16, -0.12, 0.26), (0.25, -0.05, 0.9), (-0.01, -0.17, 0.12),
+    (0.05, -0.04, 0.67), (0.13, 0.09, 1.38), (0.19, 0.18, 1.74), (0.26, 0.24, 2.04), (0.2, 0.05, 0.91),
+    (0.16, 0.05, 1.43), (0.07, 0.05, 1.68), (0.02, 0.06, 1.85), (0.01, 0.09, 2.05), (0.16, 0.09, 0.39),
+)  # fmt: skip
+
+
+def test_rides_out_the_twists_of_an_object_goal_episode(robot):
+    robot.reset(Pose())
+    states = []
+    for twist in EPISODE_TWISTS:
+        states += drive(robot, TwistCommand(*twist), 0.1)
+    print(f"max tilt {max_tilt(states):.1f} deg")
+    assert robot.failure() is None and max_tilt(states) < 20  # measured: 12 deg
 
 
 def test_mirror_follows_the_plant(robot):

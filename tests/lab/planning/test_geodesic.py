@@ -61,7 +61,10 @@ def test_oracle_success_region_and_shortest_length():
     oracle = GoalOracle(grid, clearance, 0.2, goal, np.zeros(1), success_radius=1.0)
     start = grid.to_world(np.array([20, 5]))
     assert oracle.distance(start) == pytest.approx(2.5, abs=1e-6)
-    assert oracle.shortest_path_length(start) == pytest.approx(1.5, abs=1e-6)
+    assert oracle.shortest_path_length(start) == pytest.approx(2.5, abs=1e-6)  # a point goal: to the point
+    region = GoalOracle(grid, clearance, 0.2, goal, np.zeros(1), success_radius=1.0, spl_to_region=True)
+    assert region.shortest_path_length(start) == pytest.approx(1.5, abs=1e-6)  # an object goal: to the region
+    assert region.shortest_path_length(grid.to_world(np.array([20, 29]))) == 0.0
     assert oracle.in_goal(grid.to_world(np.array([20, 21])))
     assert not oracle.in_goal(start)
     assert oracle.at_goal(grid.to_world(np.array([20, 28])))

@@ -157,8 +157,7 @@ def test_goal_oracle_interface_and_a_goal_on_a_roof() -> None:
     path = oracle.path(start)
     assert np.allclose(path[0], start) and g.is_free(path[1:]).all()
     assert oracle.at_goal(path[-1]) and not any(oracle.at_goal(q) for q in path[:-1])
-    assert oracle.shortest_path_length(start) == pytest.approx(d - 2.0)
-    assert oracle.shortest_path_length(path[-1]) == 0.0
+    assert oracle.shortest_path_length(start) == pytest.approx(d)  # SPL's l: to the goal point itself
     assert oracle.distance(np.array([15.0, 15.0])) <= 2.0  # a ground point: the best altitude above it
     # A goal in free space: the shortest path ends on it; a start at ground level snaps to the air above.
     free_goal = VoxelGoalOracle(g, np.array([45.0, 45.0, 5.0]), success_radius=1.5)
