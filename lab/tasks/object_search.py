@@ -34,6 +34,7 @@ OBSERVE_MOVE = 0.1  # [m] the oracle looks again after the body moved this far
 OBSERVE_TURN = math.radians(5.0)  # [rad] or turned this much
 OBSERVE_PERIOD = 0.5  # [s] or this long after the last look
 START_TRIES = 200
+START_CLEARANCE = 0.05  # [m] beyond the body radius at the start (more would shut 1 m doors to a 0.45 m body)
 MAX_TARGETS = 8  # random objects tried before the episode is a setup failure
 
 
@@ -94,7 +95,7 @@ class ObjectSearchTask(GoalTask):
         """A start pose ``min_distance`` or more from every goal object, none of them in view (when asked)."""
         reached = False
         for _ in range(START_TRIES):
-            xy = scene.sample_free_point(rng, radius + 0.1)
+            xy = scene.sample_free_point(rng, radius + START_CLEARANCE)
             d = self._goal.distance(xy)
             reached |= math.isfinite(d)
             if not (math.isfinite(d) and d >= self.cfg.min_distance and not self._goal.in_goal(xy)):
