@@ -38,6 +38,9 @@ bench: setup
 	$(BIN)/navlab bench serve
 	$(BIN)/navlab bench track --robot wheeled
 	$(BIN)/navlab bench track --robot uav
+	$(BIN)/navlab bench track --robot quadruped
+	$(BIN)/navlab bench template-fit
+	$(BIN)/navlab bench track --robot car
 
 lint: setup
 	$(BIN)/ruff check .
