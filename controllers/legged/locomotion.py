@@ -62,9 +62,10 @@ SETTLE_CYCLES = 1  # whole trot cycles with the command and the body quiet befor
 VELOCITY_TAU = 0.05  # [s] low-pass on the measured body velocity the foot placement feeds back
 STANCE_FEEDBACK = np.array([1.0, 1.0, 1.0])  # stance feet slide at cmd + k (cmd - measured): 8 % -> 3 % error
 # (2 halves it again at 0.5 m/s but makes the trot yaw away at 0.9 m/s)
-FEEDBACK_LIMIT = np.array([0.15, 0.15, 0.3])  # [m/s, m/s, rad/s] ... on an error clipped to this: the steady
-# error is a few % of the command; a large one (a push, a stumble, a turn the body lags) is the foot placement's
-# to catch, and doubling it into the stance slide ran the stance feet out of reach and yawed the body away
+FEEDBACK_LIMIT = np.array([0.15, 0.15, 0.3])  # [m/s, m/s, rad/s] the feedback's error is clipped to this: the
+# steady error is a few % of the command; a large one (a push, a stumble, a turn the body lags) is the foot
+# placement's to catch, and doubling it into the stance slide ran the stance feet out of reach and yawed the
+# body away
 ATTITUDE_BLEND = 0.3  # the attitude gain of a stance foot ramps in over this fraction of a stance
 # Reach: horizontal offsets of the foot targets from under the hip stay inside ellipses with these half axes
 # (x, y) [m], inside the leg's workspace at stance height (the leg at most 0.342 m of its 0.359 m).
