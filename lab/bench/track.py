@@ -23,9 +23,10 @@ import math
 
 import numpy as np
 
+from lab.bench.plans import random_plans as plans_for
 from lab.testing import circle, figure_eight, helix, line, make_robot, track
 from lab.timing import parameterize
-from lab.types import ALPHA_TASK, NUM_WAYPOINTS, VALID_DIMS, Family, Pose, Waypoints
+from lab.types import Family, Pose, Waypoints
 
 UAV_CONTROLLERS = ("se3", "tvlqr")
 RANDOM_START = Pose(
@@ -52,14 +53,7 @@ def uav_references() -> dict[str, object]:
 
 def random_plans(n: int, seed: int = 0) -> list[Waypoints]:
     """``n`` random UAV plans from ``RANDOM_START``, like the random policy's (forward, sorted by x)."""
-    rng = np.random.default_rng(seed)
-    plans = []
-    for _ in range(n):
-        u = rng.uniform(-1.0, 1.0, size=(NUM_WAYPOINTS, 4))
-        u[:, 0] = np.abs(u[:, 0])
-        u = u[np.argsort(u[:, 0])]
-        plans.append(Waypoints(u * np.asarray(ALPHA_TASK[Family.UAV]), VALID_DIMS[Family.UAV], RANDOM_START))
-    return plans
+    return plans_for(n, Family.UAV, RANDOM_START, seed)
 
 
 def _controller(key: str):

@@ -26,9 +26,10 @@ import time
 
 import numpy as np
 
+from lab.bench.plans import random_plans as plans_for
 from lab.metrics.driving import path_errors
 from lab.timing.reference import TimedReference
-from lab.types import ALPHA_TASK, NUM_WAYPOINTS, VALID_DIMS, WAYPOINT_DT, Family, Pose, RobotState, Waypoints
+from lab.types import WAYPOINT_DT, Family, Pose, RobotState, Waypoints
 
 CONTROLLERS = ("lqr", "pure_pursuit")
 DT = 0.01  # [s] reference sample step
@@ -101,14 +102,7 @@ def along_route(route_line: np.ndarray, speed: float, length: float | None = Non
 
 def random_plans(n: int, seed: int = 0) -> list[Waypoints]:
     """``n`` random car plans from the origin, like the random policy's (forward, sorted by x)."""
-    rng = np.random.default_rng(seed)
-    plans = []
-    for _ in range(n):
-        u = rng.uniform(-1.0, 1.0, size=(NUM_WAYPOINTS, 4))
-        u[:, 0] = np.abs(u[:, 0])
-        u = u[np.argsort(u[:, 0])]
-        plans.append(Waypoints(u * np.asarray(ALPHA_TASK[Family.CAR]), VALID_DIMS[Family.CAR], Pose()))
-    return plans
+    return plans_for(n, Family.CAR, Pose(), seed)
 
 
 def _controller(key: str):

@@ -20,9 +20,10 @@ import math
 
 import numpy as np
 
+from lab.bench.plans import random_plans as plans_for
 from lab.testing import circle, line, make_robot, track
 from lab.timing import parameterize
-from lab.types import ALPHA_TASK, NUM_WAYPOINTS, VALID_DIMS, Family, Pose, RobotState, Waypoints
+from lab.types import Family, Pose, RobotState, Waypoints
 
 FIDELITIES = ("template", "multibody")
 LINE_SPEED = 0.5  # [m/s]
@@ -32,14 +33,7 @@ TARGETS = {"speed_error": 0.10, "circle_rmse_cm": 15.0, "rtf_multibody": 0.5, "r
 
 def random_plans(n: int, seed: int = 0) -> list[Waypoints]:
     """``n`` random indoor plans from the origin, like the random policy's (forward, sorted by x)."""
-    rng = np.random.default_rng(seed)
-    plans = []
-    for _ in range(n):
-        u = rng.uniform(-1.0, 1.0, size=(NUM_WAYPOINTS, 4))
-        u[:, 0] = np.abs(u[:, 0])
-        u = u[np.argsort(u[:, 0])]
-        plans.append(Waypoints(u * np.asarray(ALPHA_TASK[Family.INDOOR]), VALID_DIMS[Family.INDOOR], Pose()))
-    return plans
+    return plans_for(n, Family.INDOOR, Pose(), seed)
 
 
 def _tracker():
