@@ -20,7 +20,7 @@ from lab.config.schema import QuadrupedRobotConfig
 from lab.types import Command, Family, Limits, Outcome, Pose, RobotState, TwistCommand, wrap_angle
 from robots.quadruped.a1_plant import A1Plant, build_a1
 from robots.quadruped.mirror import A1Mirror
-from robots.quadruped.robot import RADIUS, declared_limits, default_rig
+from robots.quadruped.robot import RADIUS, checked_twist, declared_limits, default_rig
 from robots.rigs import rig_from_config
 
 SETTLE_S = 0.2  # [s] the stand is settled this long at reset (contact compression), then the clock restarts
@@ -157,11 +157,7 @@ class MultibodyQuadruped:
             TypeError: For anything but a ``TwistCommand``.
             ValueError: For a command with a non-finite component.
         """
-        if not isinstance(command, TwistCommand):
-            raise TypeError(f"MultibodyQuadruped takes a TwistCommand, got {type(command).__name__}")
-        if not all(math.isfinite(v) for v in (command.vx, command.vy, command.wz)):
-            raise ValueError(f"non-finite command {command}")
-        self.command = command
+        self.command = checked_twist(command, type(self).__name__)
         self.controller.set_command(command.vx, command.vy, command.wz)
 
     def advance(self, dt: float) -> None:

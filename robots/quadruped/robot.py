@@ -40,6 +40,20 @@ def default_rig() -> Rig:
     return Rig((Camera(height=CAMERA_HEIGHT, pitch=pitch, forward_offset=CAMERA_FORWARD),))
 
 
+def checked_twist(command: Command, body: str) -> TwistCommand:
+    """``command`` if it is a finite ``TwistCommand``; the legged bodies take nothing else.
+
+    Raises:
+        TypeError: For anything but a ``TwistCommand``.
+        ValueError: For a command with a non-finite component.
+    """
+    if not isinstance(command, TwistCommand):
+        raise TypeError(f"{body} takes a TwistCommand, got {type(command).__name__}")
+    if not all(math.isfinite(v) for v in (command.vx, command.vy, command.wz)):
+        raise ValueError(f"non-finite command {command}")
+    return command
+
+
 class QuadrupedRobot:
     """A quadruped driven by ``TwistCommand`` (body-frame vx, vy, wz) through its locomotion controller.
 
@@ -105,11 +119,7 @@ class QuadrupedRobot:
             TypeError: For anything but a ``TwistCommand``.
             ValueError: For a command with a non-finite component.
         """
-        if not isinstance(command, TwistCommand):
-            raise TypeError(f"QuadrupedRobot takes a TwistCommand, got {type(command).__name__}")
-        if not all(math.isfinite(v) for v in (command.vx, command.vy, command.wz)):
-            raise ValueError(f"non-finite command {command}")
-        self.command = command
+        self.command = checked_twist(command, type(self).__name__)
         self.system.get_input_port(0).FixValue(self.context, np.array([command.vx, command.vy, command.wz]))
 
     def advance(self, dt: float) -> None:
