@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -25,6 +26,8 @@ from lab.runner.planning import SETTLE_S, make_planner, stop_here
 from lab.tasks.base import BodySpec, TaskSetupError
 from lab.timing import parameterize
 from lab.types import ALPHA_TASK, VALID_DIMS, WAYPOINT_DT, Observation, Outcome, RobotState
+
+PolicyWrapper = Callable[..., Any]  # (policy, *, scene, task, robot) -> the policy the loop calls
 
 
 @dataclass
@@ -84,17 +87,34 @@ def default_controller_config(key: str) -> Any:
     return CONTROLLER_SECTIONS[key]()
 
 
-def run_episode(cfg: ExperimentConfig, index: int, record_video: bool = False) -> EpisodeRecord:
-    """Run episode ``index`` of ``cfg`` in a fresh world and return its record."""
+def run_episode(
+    cfg: ExperimentConfig, index: int, record_video: bool = False, wrap_policy: PolicyWrapper | None = None
+) -> EpisodeRecord:
+    """Run episode ``index`` of ``cfg`` in a fresh world and return its record.
+
+    Args:
+        cfg: the experiment.
+        index: episode index (selects the seed).
+        record_video: keep the tiled camera frames.
+        wrap_policy: called as ``wrap_policy(policy, scene=, task=, robot=)`` once the policy is built; returns
+            the policy the loop uses (demonstration recorders wrap the expert this way).
+    """
     seed = episode_seed(cfg.seed, index)
     scene = scenes.make(cfg.scene, seed)
     try:
-        return _run(cfg, index, seed, scene, record_video)
+        return _run(cfg, index, seed, scene, record_video, wrap_policy)
     finally:
         scene.close()
 
 
-def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video: bool) -> EpisodeRecord:
+def _run(
+    cfg: ExperimentConfig,
+    index: int,
+    seed: int,
+    scene: Any,
+    record_video: bool,
+    wrap_policy: PolicyWrapper | None = None,
+) -> EpisodeRecord:
     wall_start = time.perf_counter()
     robot = robots.make(cfg.robot, scene)
     try:
@@ -110,6 +130,8 @@ def _run(cfg: ExperimentConfig, index: int, seed: int, scene: Any, record_video:
     rec = EpisodeRecord(index, seed, Outcome.TIMEOUT, "", instruction=task.instruction)
     try:
         policy = policies.make(cfg.policy, robot.family, seed)
+        if wrap_policy is not None:
+            policy = wrap_policy(policy, scene=scene, task=task, robot=robot)
         policy.reset(task.instruction, robot.rig, oracle=oracle)
     except PolicyError as exc:
         rec.outcome, rec.reason = Outcome.POLICY_ERROR, str(exc)
