@@ -41,6 +41,8 @@ bench: setup
 	$(BIN)/navlab bench track --robot quadruped
 	$(BIN)/navlab bench template-fit
 	$(BIN)/navlab bench track --robot car
+	$(BIN)/navlab bench sweep
+	$(BIN)/navlab bench train
 
 lint: setup
 	$(BIN)/ruff check .

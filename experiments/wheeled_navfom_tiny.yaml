@@ -1,25 +1,28 @@
-# The NavFoM policy (tiny preset) driving the wheeled robot. Without a trained checkpoint the weights are
-# random, so this checks the execution stack (cameras -> NavFoM -> toppra -> controller -> physics), not the
-# model's skill; set policy.checkpoint to a directory made by NavFoM.save_pretrained to run a trained one.
+# navfom-tiny, the NavFoM checkpoint shipped with the lab (trained on CPU from lab demonstrations, see
+# experiments/navfom_tiny), drives the wheeled robot with four cameras to a named object in a 3-room flat.
+# `policy: {type: navfom}` alone loads it; `checkpoint: null` runs the tiny preset with random weights.
 name: wheeled_navfom_tiny
-seed: 0
-episodes: 2
+seed: 7
+episodes: 5
 scene:
   type: indoor
   rooms: 3
+  size: [8.0, 6.0]
+  furniture_per_room: 2
 robot:
   type: wheeled
   cameras:
-    - {azimuth_deg: 0, height: 0.6, pitch_deg: -10}
-    - {azimuth_deg: 90, height: 0.6, pitch_deg: -10}
-    - {azimuth_deg: 180, height: 0.6, pitch_deg: -10}
-    - {azimuth_deg: 270, height: 0.6, pitch_deg: -10}
+    - {azimuth_deg: 0, height: 1.0, pitch_deg: -10}
+    - {azimuth_deg: 90, height: 1.0, pitch_deg: -10}
+    - {azimuth_deg: 180, height: 1.0, pitch_deg: -10}
+    - {azimuth_deg: 270, height: 1.0, pitch_deg: -10}
 policy:
   type: navfom
-  preset: tiny
-  budget: 2048
-  bats_mode: deterministic
+  checkpoint: navfom-tiny
 task:
   type: object_goal
+  success_radius: 1.0
+  min_distance: 2.0
 runner:
-  max_time_s: 20
+  policy_hz: 2
+  max_time_s: 60

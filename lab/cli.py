@@ -9,8 +9,13 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from lab.config import ConfigError, dump_resolved, load_experiment
+from lab.config import ConfigError, dump_resolved, load_experiment, load_raw
+from lab.data import cli as collect_cli
+from lab.report import cli as report_cli
 from lab.serve import cli as serve_cli
+from lab.studies import cli as study_cli
+from lab.sweep import cli as sweep_cli
+from lab.training import cli as train_cli
 
 EXIT_USAGE = 2
 
@@ -42,15 +47,22 @@ def _parser() -> argparse.ArgumentParser:
     val.add_argument("--print", dest="show", action="store_true", help="print the resolved config")
 
     serve_cli.add_parser(sub)
+    study_cli.add_parser(sub)
+    collect_cli.add_parser(sub)
+    train_cli.add_parser(sub)
+    train_cli.add_eval_parser(sub)
+    sweep_cli.add_parser(sub)
+    report_cli.add_parsers(sub)
 
     bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
-    bench.add_argument("name", choices=["timing", "loop", "policy", "track", "template-fit", "serve"])
+    bench.add_argument("name", choices=["timing", "loop", "policy", "track", "template-fit", "serve", "sweep", "train"])
     bench.add_argument(
         "--n",
         type=int,
         default=None,
         help="problem count (timing: plans; loop: episodes; track: random plans; serve: requests)",
     )
+    bench.add_argument("--data", default=None, help="dataset directory of `bench train` (default: a small one)")
     bench.add_argument(
         "--robot", choices=["uav", "wheeled", "quadruped", "car"], default="uav", help="body of `bench track`"
     )
@@ -66,6 +78,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(exc.code or 0)
     try:
         if args.command == "validate":
+            raw = load_raw(args.file, args.overrides)
+            if "sweep" in raw:  # a sweep file: every cell must validate
+                print(sweep_cli.validate_raw(raw, args.file, args.show))
+                return 0
             cfg = load_experiment(args.file, args.overrides)
             print(dump_resolved(cfg) if args.show else f"{args.file}: ok ({cfg.episodes} episodes)")
             return 0
@@ -75,6 +91,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                 overrides.append(f"episodes={args.episodes}")
             if args.video:
                 overrides.append("output.video=true")
+            raw = load_raw(args.file, overrides)
+            if "sweep" in raw:  # a sweep file runs as a sweep (local process pool)
+                return sweep_cli.run_raw(raw, args.out, quiet=args.quiet)
             cfg = load_experiment(args.file, overrides)
             from lab.runner.experiment import run_experiment
 
@@ -83,7 +102,26 @@ def main(argv: Sequence[str] | None = None) -> int:
             return 0
         if args.command == "serve":
             return serve_cli.run(args)
+        if args.command == "study":
+            return study_cli.run(args)
+        if args.command == "collect":
+            return collect_cli.run(args)
+        if args.command == "train":
+            return train_cli.run(args)
+        if args.command == "evaluate":
+            return train_cli.run_eval(args)
+        if args.command == "sweep":
+            return sweep_cli.run(args)
+        if args.command == "report":
+            return report_cli.run_report(args)
+        if args.command == "export":
+            return report_cli.run_export(args)
         if args.command == "bench":
+            if args.name == "train":
+                from lab.bench import train as bench_train
+
+                bench_train.main(args.data, **({"steps": args.n} if args.n else {}))
+                return 0
             return _bench(args.name, args.n, args.robot)
     except ConfigError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -122,6 +160,10 @@ def _bench(name: str, n: int | None, robot: str = "uav") -> int:
         from lab.bench import policy
 
         policy.main()
+    elif name == "sweep":
+        from lab.bench import sweep
+
+        sweep.main(**({"episodes": n} if n else {}))
     elif name == "serve":
         from lab.bench import serve
 

@@ -116,12 +116,27 @@ def test_robot_conforms(key):
         scene.close()
 
 
+def _policy_section(key: str, tmp_path) -> dict:
+    """The smallest valid section of a policy type (replay needs a recorded file)."""
+    if key != "replay":
+        return {"type": key}
+    from lab.policies.replay import Recording, write_replay
+
+    plans = np.zeros((3, 8, 4))
+    plans[:, :, 0] = np.linspace(0.1, 0.8, 8)
+    path = write_replay(
+        tmp_path / "plans.npz", Recording(plans, np.arange(3) * 0.5, (True, True, False, True), Family.INDOOR)
+    )
+    return {"type": key, "file": str(path)}
+
+
 @pytest.mark.parametrize("key", policies.POLICIES.keys())
-def test_policy_conforms(key):
+def test_policy_conforms(key, tmp_path):
     scene = scenes.make(IndoorSceneConfig(rooms=2, seed=4), 0)
     try:
         task = tasks.make(PointGoalTaskConfig(), scene, BodySpec(0.25), np.random.default_rng(0))
-        pol = policies.make(ExperimentConfig.model_validate({"policy": {"type": key}}).policy, Family.INDOOR, 0)
+        section = _policy_section(key, tmp_path)
+        pol = policies.make(ExperimentConfig.model_validate({"policy": section}).policy, Family.INDOOR, 0)
         assert isinstance(pol, Policy)
         from lab.types import Camera, Rig
 

@@ -1,6 +1,15 @@
 """Experiment configuration: schema and loading."""
 
-from lab.config.loader import ConfigError, apply_override, config_hash, dump_resolved, load_experiment, validate
+from lab.config.loader import (
+    ConfigError,
+    apply_override,
+    config_hash,
+    dump_resolved,
+    load_experiment,
+    load_raw,
+    set_path,
+    validate,
+)
 from lab.config.schema import ExperimentConfig
 
 __all__ = [
@@ -10,5 +19,7 @@ __all__ = [
     "config_hash",
     "dump_resolved",
     "load_experiment",
+    "load_raw",
+    "set_path",
     "validate",
 ]

@@ -27,9 +27,33 @@ def load_experiment(path: str | Path, overrides: list[str] | tuple[str, ...] = (
     Raises:
         ConfigError: on a missing file, bad YAML, a bad override, or a schema violation.
     """
+    raw = load_raw(path, overrides)
+    if "sweep" in raw:
+        raise ConfigError(f"{path}: sweep: a sweep file holds many configs; run it with `navlab sweep` (lab.sweep)")
+    return validate(raw)
+
+
+def load_raw(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> dict[str, Any]:
+    """Read an experiment file and apply ``--set`` overrides without validating (a sweep file's whole tree).
+
+    Raises:
+        ConfigError: on a missing file, bad YAML, a non-mapping top level or a bad override.
+    """
+    raw = read_yaml_mapping(path)
+    for item in overrides:
+        apply_override(raw, item)
+    return raw
+
+
+def read_yaml_mapping(path: str | Path, what: str = "experiment") -> dict[str, Any]:
+    """Parse a YAML file whose top level is a mapping (an empty file is ``{}``).
+
+    Raises:
+        ConfigError: a missing file, bad YAML (with line and column) or a non-mapping top level.
+    """
     path = Path(path)
     if not path.is_file():
-        raise ConfigError(f"{path}: no such experiment file")
+        raise ConfigError(f"{path}: no such {what} file")
     try:
         raw = yaml.safe_load(path.read_text())
     except yaml.YAMLError as exc:
@@ -43,9 +67,23 @@ def load_experiment(path: str | Path, overrides: list[str] | tuple[str, ...] = (
         raw = {}
     if not isinstance(raw, dict):
         raise ConfigError(f"{path}: the top level must be a mapping, got {type(raw).__name__}")
+    return raw
+
+
+def load_yaml_model(path: str | Path, model: type, what: str, overrides: list[str] | tuple[str, ...] = ()) -> Any:
+    """Read a YAML file, apply ``--set`` overrides and validate it as the pydantic ``model`` (collection,
+    training and evaluation files use this; experiments use :func:`load_experiment`).
+
+    Raises:
+        ConfigError: one line naming the file or field and the reason.
+    """
+    raw = read_yaml_mapping(path, what)
     for item in overrides:
         apply_override(raw, item)
-    return validate(raw)
+    try:
+        return model.model_validate(raw)
+    except ValidationError as exc:
+        raise ConfigError(format_error(exc, raw)) from None
 
 
 def validate(raw: dict[str, Any]) -> ExperimentConfig:
@@ -65,15 +103,29 @@ def apply_override(raw: dict[str, Any], item: str) -> None:
         value = yaml.safe_load(text)
     except yaml.YAMLError:
         raise ConfigError(f"--set {item}: value is not valid YAML") from None
-    parts = key.strip().split(".")
+    try:
+        set_path(raw, key.strip(), value)
+    except ConfigError as exc:
+        raise ConfigError(f"--set {item}: {exc}") from None
+
+
+def set_path(raw: dict[str, Any], path: str, value: Any) -> None:
+    """Set the dotted config ``path`` (``"robot.mass"``) of ``raw`` to ``value`` in place, creating mappings.
+
+    Raises:
+        ConfigError: when the path has an empty component or a parent on it exists and is not a mapping.
+    """
+    parts = path.split(".")
+    if not all(parts):
+        raise ConfigError(f"{path!r}: empty component in the config path")
     node: Any = raw
     for i, part in enumerate(parts[:-1]):
-        nxt = node.get(part) if isinstance(node, dict) else None
+        nxt = node.get(part)
         if nxt is None:
             nxt = {}
             node[part] = nxt
         if not isinstance(nxt, dict):
-            raise ConfigError(f"--set {item}: {'.'.join(parts[: i + 1])} is not a mapping")
+            raise ConfigError(f"{'.'.join(parts[: i + 1])} is not a mapping")
         node = nxt
     node[parts[-1]] = value
 

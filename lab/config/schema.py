@@ -394,10 +394,22 @@ class NavFoMPolicyConfig(Section):
     """The NavFoM model as a policy (``lab.navfom.policy``)."""
 
     type: Literal["navfom"] = "navfom"
-    checkpoint: str | None = Field(None, description="directory made by NavFoM.save_pretrained; null: preset")
+    checkpoint: str | None = Field(
+        "navfom-tiny",
+        description="directory made by NavFoM.save_pretrained, or 'navfom-tiny' (the checkpoint shipped with the "
+        "lab, the default); null: the preset with random weights",
+    )
     preset: Literal["tiny", "paper"] = Field("tiny", description="architecture when no checkpoint is given")
     init_seed: int = Field(0, ge=0, description="weight init seed of a preset model")
-    budget: int = Field(2048, ge=66, le=1_000_000, description="BATS token budget B")
+    budget: int | None = Field(
+        None, ge=66, le=1_000_000, description="BATS token budget B; null: the model's (a checkpoint's training budget)"
+    )
+    stop_distance: NonNegFloat = Field(
+        0.15,
+        description="a plan whose waypoints all lie this close to the body (and turn less than stop_yaw_deg) "
+        "is the STOP action [m]; 0: never",
+    )
+    stop_yaw_deg: NonNegFloat = Field(10.0, le=180, description="largest waypoint yaw of a STOP plan [deg]")
     eps: float = Field(0.1, gt=0, lt=1, description="BATS probability floor")
     bats_mode: Literal["deterministic", "bernoulli"] = "deterministic"
     threads: int | None = Field(None, ge=1, le=256, description="torch CPU threads; null: torch's default")
@@ -405,7 +417,10 @@ class NavFoMPolicyConfig(Section):
     @field_validator("checkpoint")
     @classmethod
     def _checkpoint_exists(cls, value: str | None) -> str | None:
-        if value is not None and not (Path(value) / "navfom_config.json").is_file():
+        from lab.navfom.shipped import resolve_checkpoint
+
+        path = resolve_checkpoint(value)  # the config keeps the name, so run hashes do not depend on the install
+        if path is not None and not (Path(path) / "navfom_config.json").is_file():
             raise ValueError(f"no NavFoM checkpoint (navfom_config.json) in {value!r}")
         return value
 
@@ -444,12 +459,42 @@ class RemotePolicyConfig(Section):
         return value
 
 
+class ReplayPolicyConfig(Section):
+    """Plays back a recorded sequence of plans, one per planning tick (``lab.policies.replay``).
+
+    The file is an ``.npz`` written by ``lab.policies.replay.write_replay``: ``plans`` ``(K, 8, 4)`` in the body
+    frame of each plan's observation, ``t`` ``(K,)`` [s], ``valid`` ``(4,)`` and ``family``. After the last plan
+    the policy answers the stop plan.
+    """
+
+    type: Literal["replay"] = "replay"
+    file: str = Field(..., min_length=1, description="recorded plans (.npz, see lab.policies.replay)")
+    scale: Literal["metric", "alpha"] = Field(
+        "metric",
+        description="metric: play the metres as recorded; alpha: rescale by alpha_task(body) / alpha_task(source)",
+    )
+
+    on_end: Literal["stop", "finish"] = Field(
+        "stop", description="after the last plan: stop, or finish the last plan (its waypoints ahead) first"
+    )
+    finish_tolerance: PositiveFloat = Field(0.15, description="finish: the last waypoint counts as reached within [m]")
+    finish_ticks: int = Field(20, ge=1, le=1000, description="finish: planning ticks allowed before stopping anyway")
+
+    @field_validator("file")
+    @classmethod
+    def _file_exists(cls, value: str) -> str:
+        if not Path(value).is_file():
+            raise ValueError(f"no such replay file {value!r}")
+        return value
+
+
 PolicyConfig = tagged(
     ExpertPolicyConfig,
     ConstantVelocityPolicyConfig,
     RandomPolicyConfig,
     NavFoMPolicyConfig,
     RemotePolicyConfig,
+    ReplayPolicyConfig,
     default="expert",
 )
 
@@ -638,6 +683,66 @@ class TimingConfig(Section):
     sample_dt: float = Field(0.01, gt=0, le=0.1, description="reference sampling step [s]")
 
 
+class CameraErrorConfig(Section):
+    """Extrinsic calibration error: frames are rendered from cameras offset by these, the policy is told the
+    nominal rig."""
+
+    azimuth_deg: float = Field(0.0, ge=-90, le=90, description="error in every camera's azimuth [deg]")
+    height: float = Field(0.0, ge=-1.0, le=1.0, description="error in every camera's mount height [m]")
+    pitch_deg: float = Field(0.0, ge=-45, le=45, description="error in every camera's pitch [deg]")
+
+
+class ActuatorConfig(Section):
+    """What lies between the controller's command and the body: a first-order lag and a pure delay."""
+
+    lag_s: NonNegFloat = Field(0.0, le=5.0, description="first-order lag time constant on every command field [s]")
+    delay_s: NonNegFloat = Field(0.0, le=5.0, description="pure transport delay, whole control steps [s]")
+
+
+class OdometryDriftConfig(Section):
+    """Seeded random walk of the pose the policy and controller see (x, y, yaw in the body frame of each step);
+    the true pose still judges the task. Standard deviations grow with the square root of distance or time."""
+
+    xy_per_m: NonNegFloat = Field(0.0, le=1.0, description="position drift std after 1 m travelled [m/sqrt(m)]")
+    yaw_per_m: NonNegFloat = Field(0.0, le=1.0, description="heading drift std after 1 m travelled [rad/sqrt(m)]")
+    xy_per_s: NonNegFloat = Field(0.0, le=1.0, description="position drift std after 1 s [m/sqrt(s)]")
+    yaw_per_s: NonNegFloat = Field(0.0, le=1.0, description="heading drift std after 1 s [rad/sqrt(s)]")
+
+
+class PerturbationConfig(Section):
+    """Sim-to-real imperfections applied in the closed loop (``lab.runner.perturb``); defaults change nothing.
+
+    Latency (``execution``), control rate (``runner.control_hz``), wind (uav ``robot.wind``), friction and the
+    multibody quadruped's mass (``robot.multibody``) have their own sections.
+    """
+
+    seed: int = Field(0, ge=0, description="seed of the noise and drift draws (mixed with the episode seed)")
+    image_noise_std: NonNegFloat = Field(0.0, le=255, description="Gaussian RGB noise std [intensity, 0-255]")
+    depth_noise_std: NonNegFloat = Field(0.0, le=10, description="Gaussian depth noise std [m]")
+    camera: CameraErrorConfig = Field(default_factory=CameraErrorConfig)
+    actuator: ActuatorConfig = Field(default_factory=ActuatorConfig)
+    odometry: OdometryDriftConfig = Field(default_factory=OdometryDriftConfig)
+    mass_scale: PositiveFloat = Field(
+        1.0,
+        ge=0.25,
+        le=4.0,
+        description="true mass and inertia / what the planner and controller assume (wheeled, uav)",
+    )
+
+
+class MetricsConfig(Section):
+    """Optional per-episode metrics (``lab.metrics.predicted_collision``)."""
+
+    predicted_collision: bool = Field(False, description="check every plan against the depth cameras' point cloud")
+    clearance: PositiveFloat | None = Field(
+        None, description="a plan closer than this is a collision [m]; null: body radius"
+    )
+    path_step: float = Field(0.05, gt=0.005, le=0.5, description="interpolation step along the plan [m]")
+    floor_margin: NonNegFloat = Field(0.05, le=1.0, description="ground bodies: points this low are floor [m]")
+    max_height: PositiveFloat = Field(1.5, description="ground bodies: points above this clear the body [m]")
+    max_range: PositiveFloat = Field(8.0, description="depth beyond this is not an obstacle [m]")
+
+
 class OutputConfig(Section):
     """Where and what a run writes."""
 
@@ -663,6 +768,17 @@ class ExperimentConfig(Section):
     execution: ExecutionConfig = Field(default_factory=ExecutionConfig)
     timing: TimingConfig = Field(default_factory=TimingConfig)
     output: OutputConfig = Field(default_factory=OutputConfig)
+    perturb: PerturbationConfig = Field(default_factory=PerturbationConfig)
+    metrics: MetricsConfig = Field(default_factory=MetricsConfig)
+
+    @model_validator(mode="after")
+    def _mass_mismatch(self) -> ExperimentConfig:
+        if self.perturb.mass_scale != 1.0 and self.robot.type not in ("wheeled", "uav"):
+            raise ValueError(
+                "perturb.mass_scale applies to wheeled and uav bodies; the multibody quadruped has "
+                "robot.multibody.mass_scale, the template and the car have no mass"
+            )
+        return self
 
     @model_validator(mode="after")
     def _rates(self) -> ExperimentConfig:

@@ -42,8 +42,10 @@ class NavFoMPolicy:
         if model is not None:
             self.model = model
         elif cfg.checkpoint is not None:
+            from lab.navfom.shipped import resolve_checkpoint
+
             try:
-                self.model = NavFoM.from_pretrained(cfg.checkpoint)
+                self.model = NavFoM.from_pretrained(resolve_checkpoint(cfg.checkpoint))
             except (OSError, ValueError) as exc:
                 raise PolicyError(f"cannot load NavFoM checkpoint {cfg.checkpoint}: {exc}") from exc
         else:
@@ -62,7 +64,12 @@ class NavFoMPolicy:
         self._instruction = instruction
         self._history = []
         self._rng = np.random.default_rng(self.seed)
-        self._sampler = BatsSampler(self.cfg.budget, len(rig), eps=self.cfg.eps, mode=self.cfg.bats_mode)
+        self._sampler = BatsSampler(self.budget, len(rig), eps=self.cfg.eps, mode=self.cfg.bats_mode)
+
+    @property
+    def budget(self) -> int:
+        """The BATS token budget: the config's, else the model's (a checkpoint's training budget)."""
+        return self.cfg.budget if self.cfg.budget is not None else self.model.config.budget
 
     @property
     def history_length(self) -> int:
@@ -110,9 +117,24 @@ class NavFoMPolicy:
         )
         if not np.isfinite(points).all():
             raise PolicyError("NavFoM produced non-finite waypoints")
+        valid = VALID_DIMS[observation.family]
+        if self._is_stop(points, valid):
+            return Waypoints.stop(valid, observation.pose, observation.t)
         return Waypoints(
             np.asarray(points, dtype=float), VALID_DIMS[observation.family], observation.pose, observation.t
         )
+
+    def _is_stop(self, points: np.ndarray, valid: tuple[bool, bool, bool, bool]) -> bool:
+        """STOP: every waypoint within ``stop_distance`` [m] of the body and turned less than ``stop_yaw_deg``
+        (the expert's stop plan is all zeros, so a trained model regresses to a near-zero plan where the expert
+        stopped; a turn on the spot has near-zero positions too, hence the yaw test; the paper leaves the rule
+        open, see README)."""
+        if self.cfg.stop_distance <= 0:
+            return False
+        pos = np.asarray(valid[:3])
+        near = np.all(np.linalg.norm(points[:, :3][:, pos], axis=1) < self.cfg.stop_distance)
+        still = not valid[3] or np.all(np.abs(points[:, 3]) < np.radians(self.cfg.stop_yaw_deg))
+        return bool(near and still)
 
     def _encode(self, observation: Observation):
         """Fine and coarse tokens of the current frames; cameras of different resolutions are encoded in groups."""

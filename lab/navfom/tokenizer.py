@@ -34,6 +34,7 @@ zero one two three four five six seven eight nine ten meter meters metres degree
 what where which who how many much color colour object objects is there any see visible count yes no
 answer question image video frame describe shows showing
 . , ? ! ' - :
+0 1 2 3 4 5 6 7 8 9
 """
 
 

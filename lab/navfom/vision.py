@@ -116,8 +116,36 @@ class VisionEncoder(nn.Module):
 
     def pool(self, feats: torch.Tensor, grid: int) -> torch.Tensor:
         """Grid average pooling and projection: ``(F, C_v, G, G)`` -> ``(F, grid * grid, C)``."""
-        pooled = nn.functional.adaptive_avg_pool2d(feats, grid).flatten(2).transpose(1, 2)  # row-major token order
+        return self.project(self.grid_pool(feats, grid))
+
+    @staticmethod
+    def grid_pool(feats: torch.Tensor, grid: int) -> torch.Tensor:
+        """Grid average pooling: ``(F, C_v, G, G)`` -> ``(F, grid * grid, C_v)`` (row-major token order)."""
+        return nn.functional.adaptive_avg_pool2d(feats, grid).flatten(2).transpose(1, 2)
+
+    def project(self, pooled: torch.Tensor) -> torch.Tensor:
+        """The trainable projector: ``(..., C_v)`` pooled features -> ``(..., C)`` tokens."""
         return self.projector(pooled.to(self.projector[0].weight.dtype))
+
+    def pooled_features(self, images: np.ndarray | torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """What the feature cache stores: frozen-tower features pooled to the fine and coarse grids, before
+        the projector, ``(F, fine_grid**2, C_v)`` and ``(F, coarse_grid**2, C_v)``."""
+        feats = self.features(images)
+        return self.grid_pool(feats, self.config.fine_grid), self.grid_pool(feats, self.config.coarse_grid)
+
+    def encoder_fingerprint(self) -> str:
+        """Hash of everything the pooled features depend on (frozen weights, image size, grids): the key of a
+        feature cache, so a cache is never used with other encoders."""
+        import hashlib
+
+        h = hashlib.sha256()
+        cfg = self.config
+        h.update(f"{cfg.image_size}/{cfg.patch_grid}/{cfg.fine_grid}/{cfg.coarse_grid}".encode())
+        for module in (self.dino, self.siglip):
+            for name, t in sorted(module.state_dict().items()):
+                h.update(name.encode())
+                h.update(t.detach().float().contiguous().cpu().numpy().tobytes())
+        return h.hexdigest()[:16]
 
     def forward(self, images: np.ndarray | torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Encode frames into projected tokens.

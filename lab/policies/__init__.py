@@ -14,6 +14,7 @@ POLICIES.register_lazy("constant_velocity", "lab.policies.baselines:ConstantVelo
 POLICIES.register_lazy("random", "lab.policies.baselines:RandomPolicy")
 POLICIES.register_lazy("navfom", "lab.navfom.policy:NavFoMPolicy")
 POLICIES.register_lazy("remote", "lab.policies.remote:RemotePolicy")
+POLICIES.register_lazy("replay", "lab.policies.replay:ReplayPolicy")
 
 
 def make(cfg: Any, family: Family, seed: int) -> Policy:

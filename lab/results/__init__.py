@@ -1,1 +1,1 @@
-"""Run directories: the SQLite results store, trajectories, plots and videos."""
+"""Run directories: the SQLite results store, trajectories, plots and videos, and flat-table export."""

@@ -25,9 +25,30 @@ COLORS = {
 
 
 def save_trajectories(rec: EpisodeRecord, path: Path) -> None:
-    """Executed and reference trajectories ``(K, 4)`` with times, collisions and all plans, as npz."""
+    """Executed and reference trajectories ``(K, 4)`` with times, collisions and all plans, as npz.
+
+    The map keys (``map_occupied``, ``map_extent`` [m] as ``(xmin, xmax, ymin, ymax)``, ``map_start``
+    ``(x, y, yaw)``, ``map_goal_points``, ``map_shortest_path``) let reports draw the episode over its world
+    without rebuilding the scene.
+    """
     plans = np.asarray(rec.plans) if rec.plans else np.zeros((0, 8, 4))
-    np.savez_compressed(path, plans=plans, **rec.arrays)
+    np.savez_compressed(path, plans=plans, **rec.arrays, **_map_arrays(rec.scene_info))
+
+
+def _map_arrays(info: dict) -> dict[str, np.ndarray]:
+    """The top-down map of an episode as plain arrays (empty when the episode never built a world)."""
+    grid = info.get("occupancy")
+    if grid is None:
+        return {}
+    start = info["start"]
+    out = {
+        "map_occupied": np.asarray(grid.occupied, dtype=bool),
+        "map_extent": np.asarray(grid.extent, dtype=float),
+        "map_start": np.array([start.x, start.y, start.yaw], dtype=float),
+        "map_goal_points": np.asarray(info.get("goal_points", np.zeros((0, 3))), dtype=float),
+        "map_shortest_path": np.asarray(info.get("shortest_path", np.zeros((0, 2))), dtype=float),
+    }
+    return out
 
 
 def plot_topdown(rec: EpisodeRecord, path: Path) -> None:

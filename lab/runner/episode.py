@@ -22,6 +22,7 @@ from lab.config.schema import CONTROLLER_SECTIONS, ExperimentConfig
 from lab.metrics.navigation import ndtw, path_length, spl
 from lab.metrics.tracking import tracking_metrics
 from lab.policies.base import PolicyError, PolicyUnreachableError
+from lab.runner.perturb import Perturbations, apply_mass_mismatch
 from lab.runner.planning import SETTLE_S, make_planner, stop_here
 from lab.tasks.base import BodySpec, TaskSetupError
 from lab.timing import parameterize
@@ -62,6 +63,8 @@ class _StepLog:
     render_s: float = 0.0
     status: dict[str, int] = field(default_factory=dict)
     stopped: bool = False
+    plan_status: list[str] = field(default_factory=list)  # timing status of every timed plan, in order
+    plan_flags: list[str] = field(default_factory=list)  # its flags, comma-joined ("start_velocity_clipped", ...)
 
     def record(self, state: RobotState, reference: np.ndarray, touching: bool) -> None:
         self.collisions += int(touching and not (self.contact and self.contact[-1]))
@@ -75,6 +78,8 @@ class _StepLog:
         self.status[reference.status] = self.status.get(reference.status, 0) + 1
         self.fallbacks += int(reference.is_fallback)
         self.start_clipped += int("start_velocity_clipped" in reference.flags)
+        self.plan_status.append(str(reference.status))
+        self.plan_flags.append(",".join(reference.flags))
 
 
 def episode_seed(base_seed: int, index: int) -> int:
@@ -125,6 +130,7 @@ def _run(
     if hasattr(controller, "bind"):  # model-based controllers (SE(3), TVLQR) need the body's parameters
         controller.bind(robot)
     oracle = task.oracle()
+    apply_mass_mismatch(robot, cfg.perturb.mass_scale)  # true mass off the nominal one the planner assumes
     robot.reset(task.start)
     controller.reset()
     rec = EpisodeRecord(index, seed, Outcome.TIMEOUT, "", instruction=task.instruction)
@@ -132,6 +138,10 @@ def _run(
         policy = policies.make(cfg.policy, robot.family, seed)
         if wrap_policy is not None:
             policy = wrap_policy(policy, scene=scene, task=task, robot=robot)
+        if cfg.metrics.predicted_collision:  # checks every plan against the depth point cloud it was made from
+            from lab.metrics.predicted_collision import PredictedCollisionProbe
+
+            policy = PredictedCollisionProbe(policy, cfg.metrics, robot)
         policy.reset(task.instruction, robot.rig, oracle=oracle)
     except PolicyError as exc:
         rec.outcome, rec.reason = Outcome.POLICY_ERROR, str(exc)
@@ -145,7 +155,11 @@ def _run(
     max_reach = cfg.timing.max_reach or 4.0 * ALPHA_TASK[robot.family][0]
 
     log = _StepLog()
+    # What the body's sensors and actuators get wrong (lab.runner.perturb): `seen` is the state the policy, the
+    # timing and the controller get; `state`, the true one, judges the task. Identical without perturbations.
+    perturb = Perturbations(cfg.perturb, seed, dt)
     state: RobotState = robot.state()
+    seen = perturb.sense(state)
     log.record(state, state.pose.as_array(), False)
     task.update(state)
     reference = None
@@ -155,16 +169,16 @@ def _run(
     for step in range(max_steps):
         if planner.wants_observation(step):
             t_render = time.perf_counter()
-            frames = scene.render(robot.rig, state.pose)
+            frames = perturb.render(scene, robot.rig, state.pose)
             log.render_s += time.perf_counter() - t_render
             if record_video:
                 rec.frames.append(np.concatenate([f.rgb for f in frames], axis=1))
-            obs = Observation(state.t, frames, task.instruction, robot.rig, state.pose, robot.family, state.velocity)
+            obs = Observation(state.t, frames, task.instruction, robot.rig, seen.pose, robot.family, seen.velocity)
             planner.submit(step, obs)
         arrival = planner.poll(step, state.t)
         if arrival is not None and isinstance(arrival.error, PolicyUnreachableError):
             # No server: brake to rest from the state now, hold, then end the episode saying why.
-            reference = stop_here(state, robot, cfg.timing)
+            reference = stop_here(seen, robot, cfg.timing)
             unreachable = (str(arrival.error), reference.t_end + SETTLE_S)
             if hasattr(controller, "set_reference"):
                 controller.set_reference(reference)
@@ -184,24 +198,27 @@ def _run(
                 # The task lets the episode go on (a follower waiting for its target): brake and hold.
             t_plan = time.perf_counter()
             reference = parameterize(
-                plan, state, robot.limits, cfg.timing, max_reach=max_reach, waypoint_dt=WAYPOINT_DT[robot.family]
+                plan, seen, robot.limits, cfg.timing, max_reach=max_reach, waypoint_dt=WAYPOINT_DT[robot.family]
             )
             log.count_plan(reference, 1e3 * (time.perf_counter() - t_plan))
             planner.log.applied(state.t, reference)
             if hasattr(controller, "set_reference"):  # controllers that plan over the whole reference
                 controller.set_reference(reference)
         if reference is None:  # async: before the first plan arrives the body holds its start at rest
-            reference = stop_here(state, robot, cfg.timing)
+            reference = stop_here(seen, robot, cfg.timing)
             if hasattr(controller, "set_reference"):
                 controller.set_reference(reference)
-        robot.apply(controller.command(state, reference.sample(state.t)))
+        robot.apply(perturb.actuate(controller.command(seen, reference.sample(state.t))))
         robot.advance(dt)
         scene.step_world(state.t + dt)
         state = robot.state()
+        seen = perturb.sense(state)
         task.update(state)
         touching = scene.in_collision(robot.body_id)
         ref_now = reference.sample(state.t)
-        log.record(state, np.array([*ref_now.position, ref_now.yaw]), touching)
+        log.record(
+            state, perturb.reference_row(reference, np.array([*ref_now.position, ref_now.yaw]), state.pose), touching
+        )
         failure = robot.failure() if hasattr(robot, "failure") else None
         if failure is not None:  # the body's own verdict: crashed (UAV), fell (legged)
             rec.outcome, rec.reason = failure
@@ -232,6 +249,7 @@ def _run(
 
     planner.close()
     rec.metrics, rec.arrays = _metrics(rec, log, task, robot, time.perf_counter() - wall_start)
+    rec.metrics.update(perturb.metrics())  # odometry error, when it drifts
     rec.metrics.update(planner.metrics())  # requests, losses, measured policy latency (mean, p50, p99)
     rec.arrays.update(planner.log.arrays())
     rec.scene_info = _scene_info(scene, task)
@@ -255,7 +273,9 @@ def _metrics(rec: EpisodeRecord, log: _StepLog, task: Any, robot: Any, wall: flo
     oracle = task.oracle()
     t = np.asarray(log.t)
     executed, ref = np.asarray(log.executed), np.asarray(log.reference)
-    track = tracking_metrics(executed[1:], ref[1:], planar=not VALID_DIMS[robot.family][2])
+    # a policy that stops at once leaves only the start record: nothing was tracked, so no error either
+    rows = slice(1, None) if len(executed) > 1 else slice(None)
+    track = tracking_metrics(executed[rows], ref[rows], planar=not VALID_DIMS[robot.family][2])
     success = rec.outcome == Outcome.SUCCESS
     dims = task.dims
     walked = path_length(executed[:, :dims])
@@ -288,6 +308,8 @@ def _metrics(rec: EpisodeRecord, log: _StepLog, task: Any, robot: Any, wall: flo
     if hasattr(task, "episode_metrics"):  # task-specific figures (driving scores, tracking ratios, ...)
         metrics.update(task.episode_metrics(t, executed, rec.plans, log.plan_t))
     arrays = {"t": t, "executed": executed, "reference": ref, "collision": np.asarray(log.contact)}
+    arrays["plan_status"] = np.asarray(log.plan_status, dtype=str)
+    arrays["plan_flags"] = np.asarray(log.plan_flags, dtype=str)
     return metrics, arrays
 
 

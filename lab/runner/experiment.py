@@ -30,15 +30,8 @@ def run_dir_for(cfg: ExperimentConfig, root: str | Path | None = None) -> Path:
 def run_experiment(cfg: ExperimentConfig, root: str | Path | None = None, quiet: bool = False) -> RunResult:
     """Run every episode of ``cfg`` not yet in the run's store; print progress and the summary table."""
     from rich.console import Console
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
 
+    from lab.progress import progress_bar
     from lab.results.artifacts import plot_topdown, save_trajectories, save_video
     from lab.runner.episode import episode_seed, run_episode
 
@@ -53,15 +46,7 @@ def run_experiment(cfg: ExperimentConfig, root: str | Path | None = None, quiet:
         todo = [i for i in range(cfg.episodes) if i not in done]
         if done:
             console.print(f"[dim]resuming: {len(done)} episode(s) already in {run_dir / 'results.db'}[/dim]")
-        columns = (
-            TextColumn("[bold]{task.description}"),
-            BarColumn(),
-            MofNCompleteColumn(),
-            TextColumn("{task.fields[last]}"),
-            TimeElapsedColumn(),
-            TimeRemainingColumn(),
-        )
-        with Progress(*columns, console=console, disable=quiet) as progress:
+        with progress_bar(console, quiet) as progress:
             bar = progress.add_task(cfg.name, total=len(todo), last="")
             for i in todo:
                 rec = run_episode(cfg, i, record_video=cfg.output.video)

@@ -191,7 +191,11 @@ def create_app(store: SessionStore, token: str, limits: ServerLimits, model_info
         return {
             "protocol": PROTOCOL,
             "model": {**model_info, "config": store.model.config.model_dump(mode="json")},
-            "policy": {"budget": cfg.budget, "eps": cfg.eps, "bats_mode": cfg.bats_mode},
+            "policy": {
+                "budget": cfg.budget if cfg.budget is not None else store.model.config.budget,  # what BATS uses
+                "eps": cfg.eps,
+                "bats_mode": cfg.bats_mode,
+            },
             "families": [f.value for f in Family],
             "num_waypoints": NUM_WAYPOINTS,
             "waypoint_columns": ["x", "y", "z", "yaw"],

@@ -43,14 +43,24 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="serve NavFoM over HTTP for remote policies (bearer token from $NAVLAB_TOKEN or --token-file)",
     )
     model = p.add_mutually_exclusive_group()
-    model.add_argument("--checkpoint", default=None, metavar="DIR", help="directory made by NavFoM.save_pretrained")
-    model.add_argument("--preset", choices=["tiny", "paper"], default=None, help="random-init preset (default tiny)")
+    model.add_argument(
+        "--checkpoint",
+        default=None,
+        metavar="DIR",
+        help="directory made by NavFoM.save_pretrained, or navfom-tiny (the shipped checkpoint, the default)",
+    )
+    model.add_argument("--preset", choices=["tiny", "paper"], default=None, help="random-init preset instead")
     p.add_argument("--init-seed", type=int, default=0, help="weight seed of a preset model")
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default loopback only)")
     p.add_argument("--port", type=_port, default=8000)
     p.add_argument("--token-file", default=None, metavar="FILE", help=f"file holding the token (else ${TOKEN_ENV})")
     p.add_argument("--token-env", default=TOKEN_ENV, metavar="VAR", help="environment variable holding the token")
-    p.add_argument("--budget", type=int, default=2048, help="BATS token budget B (paper: 2048 sim, 1600 real)")
+    p.add_argument(
+        "--budget",
+        type=int,
+        default=None,
+        help="BATS token budget B (default: the model's; paper: 2048 sim, 1600 real)",
+    )
     p.add_argument("--bats-mode", choices=["deterministic", "bernoulli"], default="deterministic")
     p.add_argument("--threads", type=_positive(int), default=None, help="torch CPU threads (default torch's)")
     p.add_argument("--max-sessions", type=_positive(int), default=256)
@@ -74,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         token = read_token(args.token_file, args.token_env)
         cfg = NavFoMPolicyConfig(
-            checkpoint=args.checkpoint,
+            checkpoint=args.checkpoint or (None if args.preset else "navfom-tiny"),
             preset=args.preset or "tiny",
             init_seed=args.init_seed,
             budget=args.budget,

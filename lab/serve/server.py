@@ -35,13 +35,16 @@ def load_model(cfg: NavFoMPolicyConfig) -> tuple[Any, dict[str, Any]]:
     if cfg.threads:
         torch.set_num_threads(cfg.threads)
     if cfg.checkpoint is not None:
-        if not (Path(cfg.checkpoint) / "navfom_config.json").is_file():
+        from lab.navfom.shipped import resolve_checkpoint
+
+        path = resolve_checkpoint(cfg.checkpoint)  # "navfom-tiny": the shipped checkpoint
+        if not (Path(path) / "navfom_config.json").is_file():
             raise ServeError(f"--checkpoint {cfg.checkpoint}: no NavFoM checkpoint (navfom_config.json) there")
         try:
-            model = NavFoM.from_pretrained(cfg.checkpoint)
+            model = NavFoM.from_pretrained(path)
         except (OSError, ValueError) as exc:
             raise ServeError(f"cannot load NavFoM checkpoint {cfg.checkpoint}: {str(exc).splitlines()[0]}") from None
-        info: dict[str, Any] = {"source": "checkpoint", "checkpoint": str(Path(cfg.checkpoint).resolve())}
+        info: dict[str, Any] = {"source": "checkpoint", "checkpoint": str(Path(path).resolve())}
     else:
         model = NavFoM.from_preset(cfg.preset, seed=cfg.init_seed)
         info = {"source": "preset", "preset": cfg.preset, "init_seed": cfg.init_seed}

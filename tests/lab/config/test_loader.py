@@ -92,9 +92,25 @@ def test_resolved_config_round_trips_and_hash_is_stable(tmp_path):
 
 
 def test_every_shipped_experiment_validates():
-    files = sorted((ROOT / "experiments").rglob("*.yaml"))
+    studies = ROOT / "experiments" / "studies"  # study files, not experiments: tests/lab/studies validates them
+    files = sorted(f for f in (ROOT / "experiments").rglob("*.yaml") if studies not in f.parents)
     assert len(files) >= 2
+    from lab.data.config import load_collect_config
+    from lab.training.config import load_train_config
+    from lab.training.evaluate import load_eval_config
+
+    # data collection, training and evaluation files (experiments/navfom_tiny) have their own schemas
+    others = {
+        "collect.yaml": load_collect_config,
+        "train.yaml": load_train_config,
+        "train_multicam.yaml": load_train_config,
+        "collect_dagger.yaml": load_collect_config,
+        "evaluate.yaml": load_eval_config,
+    }
     for f in files:
+        if f.name in others:
+            assert others[f.name](f), f
+            continue
         cfg = load_experiment(f)
         assert cfg.episodes >= 1, f
 

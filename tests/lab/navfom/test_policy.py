@@ -116,7 +116,7 @@ def test_checkpoint_directory_drives_the_same_plans_as_the_model_it_saved(tmp_pa
     NavFoM.from_preset("tiny", seed=3).save_pretrained(tmp_path / "ckpt")
     rig = _rig([0, 90])
     from_dir = _policy(checkpoint=str(tmp_path / "ckpt"))
-    from_preset = _policy(init_seed=3)
+    from_preset = _policy(checkpoint=None, init_seed=3)
     for pol in (from_dir, from_preset):
         pol.reset("go", rig)
     obs = _obs(rig, 0.0)
@@ -128,3 +128,29 @@ def test_missing_checkpoint_is_a_config_error(tmp_path):
 
     with pytest.raises(ConfigError, match=r"policy\.checkpoint: no NavFoM checkpoint"):
         validate({"policy": {"type": "navfom", "checkpoint": str(tmp_path)}})
+
+
+def test_near_zero_plans_are_stop_but_turns_on_the_spot_are_not():
+    pol = _policy(stop_distance=0.15, stop_yaw_deg=10.0)
+    ground = (True, True, False, True)
+    still = np.zeros((8, 4))
+    still[:, 0] = np.linspace(0.01, 0.1, 8)
+    assert pol._is_stop(still, ground)
+    turn = still.copy()
+    turn[:, 3] = np.linspace(0.1, 0.8, 8)  # the expert's turn in place: positions ~0, yaw up to 46 deg
+    assert not pol._is_stop(turn, ground)
+    far = still.copy()
+    far[-1, 0] = 0.3
+    assert not pol._is_stop(far, ground)
+    assert not _policy(stop_distance=0.0)._is_stop(still, ground)
+
+
+def test_shipped_checkpoint_is_the_default_and_loads():
+    from lab.navfom.shipped import CHECKPOINTS
+
+    pol = _policy(checkpoint="navfom-tiny")
+    assert (CHECKPOINTS / "navfom-tiny" / "model.safetensors").stat().st_size < 10_000_000
+    assert pol.budget == pol.model.config.budget  # the training budget travels with the checkpoint
+    rig = _rig([0])
+    pol.reset("go to the red chair", rig)
+    assert pol.act(_obs(rig, 0.0)).points.shape == (8, 4)

@@ -66,7 +66,7 @@ def _free_port() -> int:
 def test_episode_through_the_server_matches_in_process(server):
     """PNG is lossless, so the server sees the in-process policy's pixels: every plan must be identical, and so
     the whole closed loop. (JPEG's only difference is the codec: see the next test.)"""
-    local = run_episode(validate({**EPISODE, "policy": {"type": "navfom"}}), 0)
+    local = run_episode(validate({**EPISODE, "policy": {"type": "navfom", "checkpoint": None}}), 0)
     remote_cfg = {"type": "remote", "url": server.url, "token_env": TOKEN_ENV, "encoding": "png"}
     remote = run_episode(validate({**EPISODE, "policy": remote_cfg}), 0)
     assert remote.outcome == local.outcome and len(remote.plans) == len(local.plans) == 8
@@ -162,9 +162,10 @@ def test_server_hanging_mid_episode_brakes_from_the_current_state():
     t_fail = rec.arrays["request_t_obs"][4]  # the fifth request never came back
     assert t_fail == pytest.approx(2.0) and np.isfinite(rec.arrays["request_arrival_t"][4])
     speed = np.linalg.norm(np.diff(ex[:, :2], axis=0), axis=1) / np.diff(t)
-    at_fail = speed[np.searchsorted(t, t_fail) - 1]
-    assert at_fail > 0.01  # moving when the server went away
-    assert speed[-10:].max() < 1e-3  # and at rest at the end
+    yaw_rate = np.abs(np.diff(np.unwrap(ex[:, 3]))) / np.diff(t)
+    k = np.searchsorted(t, t_fail) - 1
+    assert speed[k] > 0.01 or yaw_rate[k] > 0.01  # moving (driving or turning) when the server went away
+    assert speed[-10:].max() < 1e-3 and yaw_rate[-10:].max() < 1e-3  # and at rest at the end
     assert t[-1] < t_fail + 2.0  # braked (well under 1.5 s at 0.1 m/s), held 0.5 s, ended
     assert rec.metrics["requests"] == 5
 

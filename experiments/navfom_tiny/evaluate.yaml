@@ -1,0 +1,31 @@
+# Closed-loop evaluation of navfom-tiny on held-out scenes: seed 7 here, training sources use seeds
+# 1000-1005 (collect.yaml), and the run checks that no evaluated scene seed occurs in the training data.
+# Every task runs as a sweep over policy x rig (local process pool; --ray for Ray).
+#   navlab evaluate experiments/navfom_tiny/evaluate.yaml           (~30 min on 2 cores)
+#   navlab evaluate experiments/navfom_tiny/evaluate.yaml --quick   (2 episodes per cell)
+name: navfom_tiny
+seed: 7
+episodes: 10
+quick_episodes: 2
+out: runs/eval
+data: [data/navfom_tiny]
+policies:
+  navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}
+  expert: {type: expert}
+  constant_velocity: {type: constant_velocity}
+  random: {type: random}
+rigs:
+  1 cam:
+    - {azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+  4 cams:
+    - {azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+    - {azimuth_deg: 90, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+    - {azimuth_deg: 180, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+    - {azimuth_deg: 270, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+tasks:
+  - {name: wheeled_objectnav, experiment: wheeled_objectnav.yaml, episodes: 20}
+  - {name: wheeled_pointnav, experiment: wheeled_pointnav.yaml}
+  - {name: quadruped_objectnav, experiment: quadruped_objectnav.yaml}
+  - {name: quadruped_pointnav, experiment: quadruped_pointnav.yaml}
+  - {name: uav_objectnav, experiment: uav_objectnav.yaml}
+  - {name: uav_pointnav, experiment: uav_pointnav.yaml}

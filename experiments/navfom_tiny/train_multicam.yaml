@@ -1,0 +1,27 @@
+# Training navfom-tiny, stage 2 of 2: from stage 1's model (train.yaml), on the demonstrations plus the DAgger
+# round (collect_dagger.yaml), 1-4 cameras per episode (the front one and a random subset of the others) with
+# a longer history (budget 400). The result is the shipped checkpoint:
+#   cp runs/train/navfom_tiny_multicam/model/* lab/navfom/checkpoints/navfom-tiny/
+name: navfom_tiny_multicam
+data: [data/navfom_tiny, data/navfom_tiny_dagger]
+out: runs/train/navfom_tiny_multicam
+model:
+  checkpoint: runs/train/navfom_tiny/model
+seed: 1
+steps: 800
+batch_size: 32
+micro_batches: 4
+qa_fraction: 0.125
+lr: 0.0005
+min_lr_ratio: 0.1
+warmup_steps: 20
+weight_decay: 0.01
+grad_clip: 1.0
+budget: 400
+max_cameras: 4
+feature_cache: auto
+val_fraction: 0.03
+log_every: 10
+val_every: 200
+ckpt_every: 200
+threads: 2

@@ -1,0 +1,201 @@
+"""``navlab collect CONFIG``: expert rollouts recorded into a Parquet dataset, resumable.
+
+Each episode of each source runs the source's experiment with the expert policy and a randomised rig
+(``lab.data.rigs``); a :class:`lab.data.recorder.RecordingPolicy` keeps every planning step. Episodes are
+independent (their seeds derive from the source seed and index), so they run in worker processes when
+``workers > 1``; the driver alone writes the shards, in episode order per source.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from lab.data.config import CollectConfig
+from lab.data.shards import DatasetWriter, EpisodeData, encode_image
+
+_FAMILY_OF_ROBOT = {"uav": "uav", "car": "car"}  # every other body plans in the indoor family
+
+
+@dataclass(frozen=True)
+class EpisodeJob:
+    """One rollout to do: the validated experiment (already with its rig) and where it goes."""
+
+    key: str
+    source: str
+    index: int
+    cfg: Any  # lab.config.ExperimentConfig
+    collect: CollectConfig
+
+
+def episode_rng(seed: int, key: str) -> np.random.Generator:
+    """Generator of an episode's rig, noise and QA draws: a function of the collection seed and episode key."""
+    return np.random.default_rng([seed, *key.encode()])
+
+
+def plan_jobs(cfg: CollectConfig, base_dir: Path, skip: set[str]) -> list[EpisodeJob]:
+    """Every episode of every source not in ``skip``, with its experiment resolved and rig drawn."""
+    from lab.config import ConfigError, load_experiment
+    from lab.data.rigs import random_rig
+
+    jobs = []
+    for src in cfg.sources:
+        path = Path(src.experiment)
+        if not path.is_absolute() and not path.is_file():
+            path = base_dir / path
+        exp = load_experiment(path, [*src.overrides, f"seed={src.seed}"])
+        if exp.policy.type != "expert":
+            raise ConfigError(
+                f"sources.{src.name}: {path} drives policy {exp.policy.type!r}; demonstrations need expert"
+            )
+        family = _FAMILY_OF_ROBOT.get(exp.robot.type, "indoor")
+        for i in range(src.episodes):
+            key = f"{src.name}/{i}"
+            if key in skip:
+                continue
+            episode_cfg = exp
+            if cfg.rig.enabled:
+                rig = random_rig(cfg.rig, family, episode_rng(cfg.seed, key))
+                robot = exp.robot.model_validate({**exp.robot.model_dump(), "cameras": rig})
+                episode_cfg = exp.model_copy(update={"robot": robot})
+            jobs.append(EpisodeJob(key, src.name, i, episode_cfg, cfg))
+    return jobs
+
+
+def record_seed(job: EpisodeJob) -> int:
+    """The episode seed of a job (what the learner's BATS draws use)."""
+    from lab.runner.episode import episode_seed
+
+    return episode_seed(job.cfg.seed, job.index)
+
+
+def _learner(cfg: CollectConfig, family, seed: int):
+    """DAgger's learner policy for one episode, or None."""
+    if cfg.learner.checkpoint is None:
+        return None
+    from lab import policies
+    from lab.config.schema import NavFoMPolicyConfig
+
+    pcfg = NavFoMPolicyConfig(checkpoint=cfg.learner.checkpoint, threads=1, stop_distance=cfg.learner.stop_distance)
+    return policies.make(pcfg, family, seed)
+
+
+def rollout(job: EpisodeJob) -> EpisodeData:
+    """Run one recorded episode and encode its rows (runs in a worker process)."""
+    from lab.data.recorder import RecordingPolicy
+    from lab.runner.episode import run_episode
+
+    holder: dict[str, RecordingPolicy] = {}
+    rng = episode_rng(job.collect.seed + 1, job.key)
+
+    def wrap(policy, *, scene, task, robot):
+        learner = _learner(job.collect, robot.family, record_seed(job))
+        holder["rec"] = RecordingPolicy(
+            policy, scene, job.collect.noise, job.collect.qa, rng, learner, job.collect.learner.probability
+        )
+        return holder["rec"]
+
+    record = run_episode(job.cfg, job.index, wrap_policy=wrap)
+    rec = holder["rec"].recording if "rec" in holder else None
+    steps, qa = [], []
+    fmt, quality = job.collect.image_format, job.collect.jpeg_quality
+    for s in rec.steps if rec else []:
+        cams = np.asarray(s.cameras, dtype=np.float32).reshape(-1, 4)
+        steps.append(
+            {
+                "episode": job.key,
+                "source": job.source,
+                "seed": record.seed,
+                "step": s.step,
+                "t": s.t,
+                "instruction": rec.instruction,
+                "family": s.family,
+                "valid": list(s.valid),
+                "pose": s.pose.tolist(),
+                "waypoints": s.waypoints.astype(np.float32).ravel().tolist(),
+                "cam_phi": cams[:, 0].tolist(),
+                "cam_height": cams[:, 1].tolist(),
+                "cam_pitch": cams[:, 2].tolist(),
+                "cam_hfov": cams[:, 3].tolist(),
+                "images": [encode_image(img, fmt, quality) for img in s.images],
+            }
+        )
+    for p in rec.qa if rec else []:
+        qa.append(
+            {
+                "episode": job.key,
+                "kind": p.kind,
+                "question": p.question,
+                "answer": p.answer,
+                "frames": list(p.frames),
+                "camera": int(p.camera),
+            }
+        )
+    episode = {
+        "episode": job.key,
+        "source": job.source,
+        "seed": int(record.seed),
+        "outcome": record.outcome.value,
+        "steps": len(steps),
+        "qa": len(qa),
+    }
+    return EpisodeData(episode, steps, qa)
+
+
+def _results(jobs: list[EpisodeJob], workers: int) -> Iterator[EpisodeData]:
+    """Rollouts in job order (parallel when ``workers > 1``; spawned workers: simulators dislike fork)."""
+    if workers <= 1 or len(jobs) <= 1:
+        for job in jobs:
+            yield rollout(job)
+        return
+    import multiprocessing as mp
+
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
+        yield from pool.map(rollout, jobs, chunksize=1)
+
+
+def collect(cfg: CollectConfig, base_dir: str | Path = ".", quiet: bool = False) -> dict[str, Any]:
+    """Roll out every missing episode of ``cfg`` into ``cfg.out``; returns counts of what is in the dataset.
+
+    A rerun (or a run after a kill) resumes: committed episodes are skipped.
+    """
+    from rich.console import Console
+
+    from lab.progress import progress_bar
+
+    console = Console(quiet=quiet)
+    meta = {
+        "name": cfg.name,
+        "collect": cfg.model_dump(mode="json"),
+        "image_format": cfg.image_format,
+        "waypoint_frame": "body frame at the observation, (8, 4) rows x, y, z, yaw [m, rad]",
+    }
+    writer = DatasetWriter(cfg.out, meta, cfg.shard_episodes)
+    jobs = plan_jobs(cfg, Path(base_dir), writer.finished)
+    if writer.finished:
+        console.print(f"[dim]resuming: {len(writer.finished)} episode(s) already in {cfg.out}[/dim]")
+    n_steps = n_qa = 0
+    outcomes: dict[str, int] = {}
+    try:
+        with progress_bar(console, quiet) as progress:
+            bar = progress.add_task(f"collect {cfg.name}", total=len(jobs), last="")
+            for data in _results(jobs, cfg.workers):
+                writer.add(data)
+                n_steps += len(data.steps)
+                n_qa += len(data.qa)
+                outcomes[data.episode["outcome"]] = outcomes.get(data.episode["outcome"], 0) + 1
+                progress.update(bar, advance=1, last=f"{data.episode['episode']}: {len(data.steps)} steps")
+    finally:
+        writer.flush()  # a clean stop (or Ctrl-C) commits the partial shard
+    summary = {"episodes": len(writer.finished), "new_episodes": len(jobs), "new_steps": n_steps, "new_qa": n_qa}
+    summary["outcomes"] = outcomes
+    console.print(
+        f"{cfg.out}: {summary['episodes']} episodes ({len(jobs)} new: {n_steps} steps, {n_qa} QA pairs; "
+        f"outcomes {outcomes})"
+    )
+    return summary

@@ -1,0 +1,52 @@
+"""``navlab study FILE [--quick] [--out DIR] [--serial | --workers N | --ray | --address A] [--set PATH=VALUE]``."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from lab.config import ConfigError
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Add ``study`` to ``navlab``'s subparsers."""
+    p = sub.add_parser("study", help="run a study (experiments/studies/*.yaml): sweeps, tables, plots, report")
+    p.add_argument("file", help="study YAML")
+    p.add_argument("--quick", action="store_true", help="the study's quick size (minutes on 2 cores)")
+    p.add_argument("--out", default=None, help="root of run directories (default: the study's out, else runs)")
+    p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="PATH=VALUE",
+        help="override a study field, e.g. --set base.policy.type=navfom (repeatable)",
+    )
+    ex = p.add_mutually_exclusive_group()
+    ex.add_argument("--serial", action="store_true", help="run episodes one after another in this process")
+    ex.add_argument("--workers", type=int, default=None, help="local process pool size (default: every core)")
+    ex.add_argument("--ray", action="store_true", help="run episodes as Ray tasks on a local Ray")
+    ex.add_argument("--address", default=None, help="Ray cluster address (implies --ray)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run ``navlab study``; returns the exit code (2: a bad study file)."""
+    from lab.config import apply_override
+    from lab.studies import STUDIES
+    from lab.studies.common import load_study
+
+    try:
+        study = load_study(args.file, quick=args.quick)
+        for item in args.overrides:
+            apply_override(study, item)
+    except ConfigError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    module, func = STUDIES[study["study"]].split(":")
+    runner = getattr(importlib.import_module(module), func)
+    executor = "serial" if args.serial else ("ray" if args.ray or args.address else "pool")
+    run_dir = runner(study, args.out, executor=executor, workers=args.workers, address=args.address, quiet=args.quiet)
+    print(f"study: {run_dir / 'study_report.html'}\n       {run_dir / 'study_report.md'}")
+    return 0

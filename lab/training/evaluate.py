@@ -1,0 +1,197 @@
+"""Closed-loop evaluation of trained policies on held-out scenes (``navlab evaluate FILE``).
+
+An evaluation file names task experiments (body + task + scene), policies and camera rigs; every experiment
+runs as one sweep over ``policy x rig`` (:func:`lab.sweep.execute.run_sweep`, so it resumes and runs on the
+local pool or Ray), with the evaluation's own seed, so the scenes differ from the training data's. With
+``data:`` given, the evaluation checks that no evaluated scene seed occurs in the training datasets and says
+so. The result is a table of SR and SPL per (experiment, policy, rig), in markdown, CSV and JSON.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class EvalTask(_Section):
+    """One task experiment: ``experiment`` is a YAML path (relative to the evaluation file)."""
+
+    name: str = Field(..., pattern=r"^[A-Za-z0-9_.-]+$")
+    experiment: str
+    episodes: int | None = Field(None, ge=1, description="null: the evaluation's episodes")
+
+
+class EvalConfig(_Section):
+    """An evaluation: tasks x policies x rigs on held-out seeds.
+
+    Attributes:
+        name: run name (the directory under ``out``).
+        seed: experiment seed of every task (episode and scene seeds derive from it; keep it apart from the
+            training sources' seeds).
+        episodes: episodes per cell.
+        quick_episodes: episodes per cell with ``--quick``.
+        out: root of the run directories.
+        data: training datasets whose scene seeds must not appear in the evaluation.
+        policies: name -> policy section; a section of the experiment's own policy type is merged into the
+            experiment's section (keeps e.g. the UAV expert's waypoint spacing).
+        rigs: name -> camera sections (``robot.cameras``).
+        tasks: the experiments.
+    """
+
+    name: str = Field("eval", pattern=r"^[A-Za-z0-9_.-]+$")
+    seed: int = Field(7, ge=0)
+    episodes: int = Field(20, ge=1)
+    quick_episodes: int = Field(2, ge=1)
+    out: str = "runs/eval"
+    data: list[str] = Field(default_factory=list)
+    policies: dict[str, dict[str, Any]] = Field(..., min_length=1)
+    rigs: dict[str, list[dict[str, Any]]] = Field(..., min_length=1)
+    tasks: list[EvalTask] = Field(..., min_length=1)
+
+
+def load_eval_config(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> tuple[EvalConfig, Path]:
+    """Read and validate an evaluation file; returns it and its directory."""
+    from lab.config.loader import load_yaml_model
+
+    return load_yaml_model(path, EvalConfig, "evaluation", overrides), Path(path).parent
+
+
+def _resolve(base: Path, p: str) -> Path:
+    q = Path(p)
+    return q if q.is_absolute() or q.exists() else base / q
+
+
+def task_cells(cfg: EvalConfig, raw: dict[str, Any]) -> list:
+    """The ``policy x rig`` cells of one experiment tree."""
+    from lab.sweep.expand import make_cells
+
+    own = dict(raw.get("policy") or {"type": "expert"})
+    overrides = []
+    for pol in cfg.policies.values():
+        section = {**own, **pol} if pol.get("type", own.get("type")) == own.get("type") else dict(pol)
+        for cams in cfg.rigs.values():
+            overrides.append({"policy": section, "robot.cameras": cams})
+    return make_cells(overrides)
+
+
+def training_seeds(roots: list[Path]) -> set[int]:
+    """Every episode (= scene) seed of the training datasets."""
+    from lab.data.shards import read_table
+
+    seeds: set[int] = set()
+    for root in roots:
+        seeds |= set(read_table(root, "episodes", ["seed"]).column("seed").to_pylist())
+    return seeds
+
+
+def _mean_ci(values: list[float]) -> tuple[float, float]:
+    """Mean and the half-width of a normal-approximation 95 % interval (0 for fewer than 2 values)."""
+    if not values:
+        return float("nan"), float("nan")
+    m = sum(values) / len(values)
+    if len(values) < 2:
+        return m, 0.0
+    var = sum((v - m) ** 2 for v in values) / (len(values) - 1)
+    return m, 1.96 * math.sqrt(var / len(values))
+
+
+def evaluate(
+    cfg: EvalConfig,
+    base: Path,
+    quick: bool = False,
+    executor: str = "pool",
+    workers: int | None = None,
+    address: str | None = None,
+    quiet: bool = False,
+) -> list[dict[str, Any]]:
+    """Run every task's sweep and write ``table.md``, ``table.csv`` and ``results.json`` under ``out/name``."""
+    from rich.console import Console
+
+    from lab.config.loader import read_yaml_mapping
+    from lab.sweep.execute import run_sweep
+
+    console = Console(quiet=quiet)
+    out = Path(cfg.out) / (cfg.name + ("-quick" if quick else ""))
+    out.mkdir(parents=True, exist_ok=True)
+    names = [(p, r) for p in cfg.policies for r in cfg.rigs]
+    table: list[dict[str, Any]] = []
+    eval_seeds: set[int] = set()
+    for task in cfg.tasks:
+        raw = read_yaml_mapping(_resolve(base, task.experiment))
+        raw["seed"] = cfg.seed
+        raw["episodes"] = cfg.quick_episodes if quick else (task.episodes or cfg.episodes)
+        raw.setdefault("output", {})["dir"] = str(out / "runs")
+        cells = task_cells(cfg, raw)
+        res = run_sweep(raw, out / "runs", executor, workers, address, quiet, cells=cells, name=task.name)
+        for cell in res.cells:
+            rows = [r for r in res.rows if r["cell"] == cell.index]
+            eval_seeds |= {int(r["seed"]) for r in rows}
+            policy, rig = names[cell.index]
+            sr, sr_ci = _mean_ci([float(r["outcome"] == "success") for r in rows])
+            spl, spl_ci = _mean_ci([float(r["metrics"].get("spl", 0.0) or 0.0) for r in rows])
+            table.append(
+                {
+                    "task": task.name,
+                    "policy": policy,
+                    "rig": rig,
+                    "episodes": len(rows),
+                    "sr": sr,
+                    "sr_ci95": sr_ci,
+                    "spl": spl,
+                    "spl_ci95": spl_ci,
+                    "collisions": sum(float(r["metrics"].get("collisions", 0.0) or 0.0) for r in rows)
+                    / max(len(rows), 1),
+                    "outcomes": _count([r["outcome"] for r in rows]),
+                }
+            )
+    held = ""
+    if cfg.data:
+        overlap = eval_seeds & training_seeds([_resolve(base, d) for d in cfg.data])
+        held = f"held-out check: {len(overlap)} of {len(eval_seeds)} evaluation scene seeds occur in the training data"
+        console.print(held)
+    _write(out, cfg, table, held, quick)
+    console.print(f"evaluation table: {out / 'table.md'}")
+    console.print((out / "table.md").read_text())
+    return table
+
+
+def _count(items: list[str]) -> dict[str, int]:
+    out: dict[str, int] = {}
+    for i in items:
+        out[i] = out.get(i, 0) + 1
+    return out
+
+
+def _write(out: Path, cfg: EvalConfig, table: list[dict[str, Any]], held: str, quick: bool) -> None:
+    (out / "results.json").write_text(json.dumps({"held_out": held, "rows": table}, indent=2) + "\n")
+    with (out / "table.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=[k for k in table[0] if k != "outcomes"])
+        w.writeheader()
+        for row in table:
+            w.writerow({k: v for k, v in row.items() if k != "outcomes"})
+    rigs = list(cfg.rigs)
+    head = "| task | policy | " + " | ".join(f"SR {r} | SPL {r}" for r in rigs) + " |"
+    lines = [f"# {cfg.name}{' (quick)' if quick else ''}: SR / SPL on held-out scenes (seed {cfg.seed})", ""]
+    if held:
+        lines += [held, ""]
+    lines += [head, "|" + " --- |" * (2 + 2 * len(rigs))]
+    by = {(r["task"], r["policy"], r["rig"]): r for r in table}
+    for task in dict.fromkeys(r["task"] for r in table):
+        for policy in cfg.policies:
+            cells = []
+            for rig in rigs:
+                r = by.get((task, policy, rig))
+                cells += [f"{100 * r['sr']:.0f} %", f"{r['spl']:.2f}"] if r else ["-", "-"]
+            lines.append(f"| {task} | {policy} | " + " | ".join(cells) + " |")
+    n = {r["episodes"] for r in table}
+    lines += ["", f"episodes per cell: {sorted(n)}"]
+    (out / "table.md").write_text("\n".join(lines) + "\n")

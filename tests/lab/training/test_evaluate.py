@@ -1,0 +1,65 @@
+"""navlab evaluate: held-out closed-loop SR / SPL tables over policies x rigs."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import yaml
+
+from lab.testing.datasets import TINY_EXPERIMENT, collect_tiny
+from lab.training.evaluate import EvalConfig, evaluate, task_cells, training_seeds
+
+
+@pytest.fixture(scope="module")
+def setup(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("eval")
+    data = collect_tiny(tmp / "train", episodes=2)
+    from lab.navfom.model import NavFoM
+
+    NavFoM.from_preset("tiny", seed=0).save_pretrained(tmp / "ckpt")
+    (tmp / "flat.yaml").write_text(yaml.safe_dump({**TINY_EXPERIMENT, "runner": {"max_time_s": 4}}))
+    cfg = EvalConfig(
+        name="t",
+        seed=7,
+        episodes=1,
+        out=str(tmp / "runs"),
+        data=[str(data)],
+        policies={"navfom": {"type": "navfom", "checkpoint": str(tmp / "ckpt"), "threads": 1}, "expert": {}},
+        rigs={"1 cam": [{"azimuth_deg": 0, "height": 1.0}], "2 cams": [{"azimuth_deg": 0}, {"azimuth_deg": 180}]},
+        tasks=[{"name": "flat", "experiment": "flat.yaml"}],
+    )
+    return tmp, cfg, data
+
+
+def test_cells_cross_policies_and_rigs_and_keep_the_experts_own_section():
+    raw = {"policy": {"type": "expert", "spacing": 0.4}}
+    cfg = EvalConfig(
+        policies={"expert": {"type": "expert"}, "cv": {"type": "constant_velocity"}},
+        rigs={"a": [{"azimuth_deg": 0}], "b": [{"azimuth_deg": 0}, {"azimuth_deg": 90}]},
+        tasks=[{"name": "x", "experiment": "x.yaml"}],
+    )
+    cells = task_cells(cfg, raw)
+    assert len(cells) == 4
+    assert cells[0].overrides["policy"] == {"type": "expert", "spacing": 0.4}
+    assert cells[2].overrides["policy"] == {"type": "constant_velocity"}
+    assert len(cells[3].overrides["robot.cameras"]) == 2
+
+
+def test_one_episode_per_cell_gives_the_table_and_a_held_out_check(setup):
+    tmp, cfg, data = setup
+    table = evaluate(cfg, tmp, executor="serial", quiet=True)
+    assert [(r["policy"], r["rig"]) for r in table] == [
+        ("navfom", "1 cam"),
+        ("navfom", "2 cams"),
+        ("expert", "1 cam"),
+        ("expert", "2 cams"),
+    ]
+    assert all(r["episodes"] == 1 and 0.0 <= r["sr"] <= 1.0 for r in table)
+    out = Path(cfg.out) / "t"
+    res = json.loads((out / "results.json").read_text())
+    assert res["held_out"].startswith("held-out check: 0 of 1 ")
+    md = (out / "table.md").read_text()
+    assert "| flat | navfom |" in md and "SR 2 cams" in md
+    assert len(training_seeds([data])) == 2
