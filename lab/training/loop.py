@@ -208,7 +208,9 @@ def train(cfg: TrainConfig, quiet: bool = False, until: int | None = None) -> di
     model.train()
     index = SampleIndex(cfg.data, cfg.budget, model.config.eps, cfg.val_fraction, cfg.max_cameras)
     if not index.nav["train"]:
-        raise ValueError(f"{cfg.data}: no navigation samples")
+        from lab.config import ConfigError
+
+        raise ConfigError(f"data: no navigation samples in {cfg.data} (collect some with `navlab collect`)")
     if rank == 0:
         seeds = sorted(index.episode_seeds)
         (out / "train_seeds.json").write_text(json.dumps(seeds) + "\n")  # evaluation checks it is disjoint
