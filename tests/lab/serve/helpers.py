@@ -40,12 +40,9 @@ def one_torch_thread():
         torch.set_num_threads(before)
 
 
-def start_server(
-    limits: ServerLimits | None = None, port: int = 0, wrap=None, model=None, **cfg
-) -> tuple[LoopbackServer, object]:
-    """A started loopback server on the shared tiny model (or ``model``); ``wrap`` wraps the ASGI app (fault
-    injection)."""
-    app, store = build_app(NavFoMPolicyConfig(**cfg), TOKEN, limits, model=model or tiny_model())
+def start_server(limits: ServerLimits | None = None, port: int = 0, wrap=None, **cfg) -> tuple[LoopbackServer, object]:
+    """A started loopback server on the shared tiny model; ``wrap`` wraps the ASGI app (fault injection)."""
+    app, store = build_app(NavFoMPolicyConfig(**cfg), TOKEN, limits, model=tiny_model())
     return LoopbackServer(wrap(app) if wrap else app, port=port).start(), store
 
 
