@@ -1,4 +1,4 @@
-# Demonstrations navfom-tiny is trained on: the expert drives every body through 3-room flats with a new
+# Demonstrations navfom-tiny is trained on: the expert drives every body through one-room studios (6 x 5 m, four pieces of furniture) with a new
 # randomised camera rig per episode (1-8 cameras, 0.6-1.5 m, HFoV 75-120 deg; UAVs front/left/right/rear),
 # one sample per planning step (2 Hz), DART-style plan noise on 30 % of the steps, QA pairs from the scene.
 # Training seeds (1000+) are disjoint from the evaluation seeds in evaluate.yaml.
@@ -7,13 +7,13 @@ name: navfom_tiny_demos
 out: data/navfom_tiny
 seed: 0
 workers: 2
-shard_episodes: 16
+shard_episodes: 32
 sources:
-  - {name: wheeled_objectnav, experiment: wheeled_objectnav.yaml, episodes: 400, seed: 1000}
-  - {name: wheeled_pointnav, experiment: wheeled_pointnav.yaml, episodes: 100, seed: 1001}
-  - {name: quadruped_objectnav, experiment: quadruped_objectnav.yaml, episodes: 150, seed: 1002}
-  - {name: quadruped_pointnav, experiment: quadruped_pointnav.yaml, episodes: 60, seed: 1003}
-  - {name: uav_objectnav, experiment: uav_objectnav.yaml, episodes: 80, seed: 1004}
-  - {name: uav_pointnav, experiment: uav_pointnav.yaml, episodes: 60, seed: 1005}
+  - {name: wheeled_objectnav, experiment: studio_wheeled_objectnav.yaml, episodes: 1500, seed: 1000}
+  - {name: wheeled_pointnav, experiment: studio_wheeled_pointnav.yaml, episodes: 200, seed: 1001}
+  - {name: quadruped_objectnav, experiment: studio_quadruped_objectnav.yaml, episodes: 300, seed: 1002}
+  - {name: quadruped_pointnav, experiment: studio_quadruped_pointnav.yaml, episodes: 100, seed: 1003}
+  - {name: uav_objectnav, experiment: studio_uav_objectnav.yaml, episodes: 150, seed: 1004}
+  - {name: uav_pointnav, experiment: studio_uav_pointnav.yaml, episodes: 100, seed: 1005}
 noise: {probability: 0.3, yaw_deg: 25, lateral: 0.3}
 qa: {image_per_episode: 4, video_per_episode: 1}

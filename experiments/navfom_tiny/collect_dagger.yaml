@@ -8,9 +8,9 @@ seed: 1
 workers: 2
 shard_episodes: 8
 sources:
-  - {name: wheeled_objectnav, experiment: wheeled_objectnav.yaml, episodes: 160, seed: 2000}
-  - {name: wheeled_pointnav, experiment: wheeled_pointnav.yaml, episodes: 30, seed: 2001}
-  - {name: quadruped_objectnav, experiment: quadruped_objectnav.yaml, episodes: 40, seed: 2002}
+  - {name: wheeled_objectnav, experiment: studio_wheeled_objectnav.yaml, episodes: 160, seed: 2000}
+  - {name: wheeled_pointnav, experiment: studio_wheeled_pointnav.yaml, episodes: 30, seed: 2001}
+  - {name: quadruped_objectnav, experiment: studio_quadruped_objectnav.yaml, episodes: 40, seed: 2002}
 rig: {cameras: [1, 4]}
 learner: {checkpoint: runs/train/navfom_tiny/model, probability: 0.5}
 qa: {image_per_episode: 2, video_per_episode: 1}

@@ -1,5 +1,6 @@
 # Closed-loop evaluation of navfom-tiny on held-out scenes: seed 7 here, training sources use seeds
-# 1000-1005 (collect.yaml), and the run checks that no evaluated scene seed occurs in the training data.
+# 1000-1005 and 2000-2002 (collect.yaml, collect_dagger.yaml), and the run checks that no evaluated scene seed
+# occurs in the training data. The studio tasks are the ones navfom-tiny is trained on; the 3-room flat is harder.
 # Every task runs as a sweep over policy x rig (local process pool; --ray for Ray).
 #   navlab evaluate experiments/navfom_tiny/evaluate.yaml           (~30 min on 2 cores)
 #   navlab evaluate experiments/navfom_tiny/evaluate.yaml --quick   (2 episodes per cell)
@@ -8,7 +9,7 @@ seed: 7
 episodes: 10
 quick_episodes: 2
 out: runs/eval
-data: [data/navfom_tiny]
+data: [data/navfom_tiny, data/navfom_tiny_dagger]
 policies:
   navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}
   expert: {type: expert}
@@ -23,9 +24,10 @@ rigs:
     - {azimuth_deg: 180, height: 1.0, pitch_deg: -10, hfov_deg: 90}
     - {azimuth_deg: 270, height: 1.0, pitch_deg: -10, hfov_deg: 90}
 tasks:
-  - {name: wheeled_objectnav, experiment: wheeled_objectnav.yaml, episodes: 20}
-  - {name: wheeled_pointnav, experiment: wheeled_pointnav.yaml}
-  - {name: quadruped_objectnav, experiment: quadruped_objectnav.yaml}
-  - {name: quadruped_pointnav, experiment: quadruped_pointnav.yaml}
-  - {name: uav_objectnav, experiment: uav_objectnav.yaml}
-  - {name: uav_pointnav, experiment: uav_pointnav.yaml}
+  - {name: wheeled_objectnav, experiment: studio_wheeled_objectnav.yaml, episodes: 20}
+  - {name: wheeled_pointnav, experiment: studio_wheeled_pointnav.yaml}
+  - {name: quadruped_objectnav, experiment: studio_quadruped_objectnav.yaml}
+  - {name: quadruped_pointnav, experiment: studio_quadruped_pointnav.yaml}
+  - {name: uav_objectnav, experiment: studio_uav_objectnav.yaml}
+  - {name: uav_pointnav, experiment: studio_uav_pointnav.yaml}
+  - {name: wheeled_objectnav_flat, experiment: flat_wheeled_objectnav.yaml, episodes: 20}

@@ -15,7 +15,7 @@ model:
   preset: tiny
   init_seed: 0
 seed: 0
-steps: 1800
+steps: 2400
 batch_size: 64
 micro_batches: 4
 qa_fraction: 0.125
@@ -29,6 +29,6 @@ max_cameras: 1
 feature_cache: auto
 val_fraction: 0.03
 log_every: 10
-val_every: 300
-ckpt_every: 300
+val_every: 400
+ckpt_every: 400
 threads: 2

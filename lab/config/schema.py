@@ -50,7 +50,7 @@ class IndoorSceneConfig(Section):
 
     type: Literal["indoor"] = "indoor"
     seed: int | None = Field(None, description="scene seed; null: a new apartment per episode")
-    rooms: int = Field(4, ge=2, le=8, description="number of rooms")
+    rooms: int = Field(4, ge=1, le=8, description="number of rooms (1: a studio)")
     size: tuple[PositiveFloat, PositiveFloat] = Field((9.0, 7.0), description="apartment width, depth [m]")
     furniture_per_room: int = Field(3, ge=0, le=8)
     door_width: float = Field(1.0, ge=0.7, le=2.0, description="doorway width [m]")

@@ -176,7 +176,8 @@ def _kinds(rng: np.random.Generator, rects: list[Bounds]) -> list[str]:
 
 
 def generate_layout(rng: np.random.Generator, size: tuple[float, float], n_rooms: int, door_width: float) -> Layout:
-    """A connected floor plan of ``n_rooms`` rooms in a ``size`` (width, depth) [m] apartment.
+    """A connected floor plan of ``n_rooms`` rooms in a ``size`` (width, depth) [m] apartment; one room is a
+    studio (four walls, no doorway).
 
     Retries the partition until every room can be reached through doorways of ``door_width`` [m]; when the
     apartment is too small for ``n_rooms`` rooms of ``MIN_ROOM_SIDE``, it keeps the most rooms it managed.
@@ -187,6 +188,8 @@ def generate_layout(rng: np.random.Generator, size: tuple[float, float], n_rooms
     w, d = float(size[0]), float(size[1])
     box = (-w / 2, -d / 2, w / 2, d / 2)
     corner = (box[0], box[1])
+    if n_rooms == 1:
+        return _assemble(rng, [box], [], (w, d), door_width)
     for target in range(n_rooms, 1, -1):
         for _ in range(30):
             rects = _split(rng, box, target, corner)

@@ -29,6 +29,7 @@ CONFIGS = [
     IndoorSceneConfig(),
     IndoorSceneConfig(rooms=6, furniture_per_room=5, size=(10.0, 8.0)),
     IndoorSceneConfig(rooms=2, furniture_per_room=8, size=(6.0, 5.0), door_width=0.7),
+    IndoorSceneConfig(rooms=1, furniture_per_room=4, size=(6.0, 5.0)),  # the navfom-tiny studio
 ]
 
 
@@ -133,6 +134,16 @@ def test_room_names_unique_with_numbered_repeats() -> None:
     assert bedrooms[:2] == ["bedroom", "bedroom 2"]
 
 
+def test_one_room_is_a_studio_with_four_walls_and_no_door() -> None:
+    lay = generate_layout(np.random.default_rng(3), (6.0, 5.0), 1, 1.0)
+    assert [r.name for r in lay.rooms] == ["living room"] and lay.doors == ()
+    assert lay.rooms[0].bounds == (-3.0, -2.5, 3.0, 2.5)
+    assert len(lay.walls) == 4
+    # The walls enclose the studio: total length = perimeter + the four corner overlaps of one thickness.
+    length = sum(2 * max(w.half) for w in lay.walls)
+    assert length == pytest.approx(2 * (6.0 + 5.0) + 4 * WALL_THICKNESS)
+
+
 def test_room_at(scene: IndoorScene) -> None:
     for room in scene.rooms:
         assert scene.room_at(np.array(room.centre)) == room
@@ -147,7 +158,7 @@ def _reachable(occupied: np.ndarray, res: float, radius: float) -> tuple[np.ndar
     return ndimage.label(free)
 
 
-@pytest.mark.parametrize("cfg", CONFIGS, ids=["default", "crowded", "small"])
+@pytest.mark.parametrize("cfg", CONFIGS, ids=["default", "crowded", "small", "studio"])
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_all_rooms_connected_and_objects_reachable(cfg: IndoorSceneConfig, seed: int) -> None:
     s = scenes.make(cfg, seed)

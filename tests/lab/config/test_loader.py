@@ -26,7 +26,7 @@ MALFORMED = [
     ("runner: {policy_hz: 2, control_hz: 1}\n", "control_hz"),
     ("robot: {type: wheeled, cameras: [{width: 4}]}\n", "robot.cameras.0.width: must be >= 8"),
     ("- just\n- a list\n", "top level must be a mapping"),
-    ("scene: {rooms: 1}\n", "scene.rooms: must be >= 2"),
+    ("scene: {rooms: 0}\n", "scene.rooms: must be >= 1"),
     ("task: {type: point_goal, min_distance: 5, max_distance: 2}\n", "task: max_distance must exceed"),
     ("timing: {grid_points: 2.5}\n", "timing.grid_points"),
     ("scene: {type: indoor, size: [9, .nan]}\n", "scene.size.1"),
@@ -106,6 +106,7 @@ def test_every_shipped_experiment_validates():
         "train_multicam.yaml": load_train_config,
         "collect_dagger.yaml": load_collect_config,
         "evaluate.yaml": load_eval_config,
+        "validate.yaml": load_eval_config,
     }
     for f in files:
         if f.name in others:

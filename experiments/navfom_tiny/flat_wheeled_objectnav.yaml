@@ -1,6 +1,6 @@
-# Object-goal navigation in a 3-room flat, the wheeled robot: the environment navfom-tiny is trained and
-# evaluated on (training seeds in collect.yaml, held-out seeds in evaluate.yaml).
-name: tiny_wheeled_objectnav
+# Object-goal navigation in a 3-room 8 x 6 m flat, the wheeled robot: a harder held-out benchmark than the
+# studio navfom-tiny is trained in (the target is often in another room; evaluate.yaml reports it too).
+name: flat_wheeled_objectnav
 seed: 0
 episodes: 20
 scene:

@@ -1,12 +1,12 @@
-# Object-goal flight in a 3-room flat (Drake quadrotor, SE(3) control, front/left/right/rear cameras).
-name: tiny_uav_objectnav
+# uav objectnav in a 6 x 5 m studio (one room, four pieces of furniture): the navfom-tiny benchmark.
+name: studio_uav_objectnav
 seed: 0
 episodes: 20
 scene:
   type: indoor
-  rooms: 3
-  size: [8.0, 6.0]
-  furniture_per_room: 2
+  rooms: 1
+  size: [6.0, 5.0]
+  furniture_per_room: 4
 robot:
   type: uav
 controller:
@@ -20,4 +20,4 @@ task:
   min_distance: 2.0
 runner:
   policy_hz: 2
-  max_time_s: 60
+  max_time_s: 40

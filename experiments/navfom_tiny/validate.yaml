@@ -1,0 +1,22 @@
+# Validation of a navfom-tiny training run in closed loop, on seed 11 (neither training's 1000+/2000+ nor the
+# held-out test seed 7 of evaluate.yaml): what stop thresholds and checkpoints are chosen on.
+#   navlab evaluate experiments/navfom_tiny/validate.yaml
+name: navfom_tiny_val
+seed: 11
+episodes: 10
+quick_episodes: 2
+out: runs/val
+data: [data/navfom_tiny, data/navfom_tiny_dagger]
+policies:
+  stage1: {type: navfom, checkpoint: runs/train/navfom_tiny/model, threads: 1}
+  stage2: {type: navfom, checkpoint: runs/train/navfom_tiny_multicam/model, threads: 1}
+rigs:
+  1 cam:
+    - {azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+  4 cams:
+    - {azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+    - {azimuth_deg: 90, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+    - {azimuth_deg: 180, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+    - {azimuth_deg: 270, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+tasks:
+  - {name: wheeled_objectnav, experiment: studio_wheeled_objectnav.yaml}
