@@ -15,6 +15,7 @@ task:
   type: object_goal
   success_radius: 1.0
   min_distance: 2.0
+  expert_view: cameras  # the expert explores until a camera sees the object: imitable from frames
 runner:
   policy_hz: 2
   max_time_s: 40

@@ -528,6 +528,13 @@ class ObjectGoalTaskConfig(Section):
     success_radius: PositiveFloat = Field(1.0, description="distance to the object's footprint [m]")
     min_distance: NonNegFloat = Field(2.0, description="minimum geodesic start-goal distance [m]")
     require_stop: bool = True
+    expert_view: Literal["map", "cameras"] = Field(
+        "map",
+        description='what the expert knows: "map" (where the object is, from the start) or "cameras" (ground '
+        "bodies: it explores frontiers until a camera sees the object, then goes to it; demonstrations a "
+        "policy that sees only its frames can imitate)",
+    )
+    view_range: float = Field(6.0, gt=0.5, le=30.0, description='"cameras": farthest the object counts as seen [m]')
 
 
 class DrivingTaskConfig(Section):

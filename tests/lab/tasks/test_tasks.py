@@ -11,6 +11,7 @@ import scenes
 from lab import tasks
 from lab.config.schema import IndoorSceneConfig, ObjectGoalTaskConfig, PointGoalTaskConfig
 from lab.tasks.base import BodySpec, TaskSetupError
+from lab.types import Family
 
 RADIUS = BodySpec(0.25)  # a wheeled-robot-sized disc
 
@@ -61,3 +62,42 @@ def test_point_goal_distance_band_and_instruction(scene):
     gx = task.start.x + c * fwd - s * left
     gy = task.start.y + s * fwd + c * left
     assert math.hypot(gx - task.goal[0], gy - task.goal[1]) < 0.1
+
+
+def test_object_goal_camera_expert_explores_before_it_sees_the_object(scene):
+    from lab.tasks.visibility import DEFAULT_RIG
+
+    body = BodySpec(0.25, rig=DEFAULT_RIG)
+    cfg = ObjectGoalTaskConfig(expert_view="cameras", min_distance=2.0)
+    for seed in range(6):  # a start with the object out of the front camera's view
+        task = tasks.make(cfg, scene, body, np.random.default_rng(seed))
+        if not task.search.in_view(task.start):
+            break
+    else:
+        pytest.fail("every start sees its object")
+    assert task.search.seen == [] and task.search.approach is None
+    # Unseen: the path leads to a frontier of the seen floor, not along the map's shortest path to the object.
+    path = task.oracle().path(task.start.xy)
+    assert not task.in_goal(path[-1])
+    assert task.search.frontiers()[tuple(scene.occupancy.to_cell(path[-1]))]
+    # Success and SPL still measure the object itself.
+    assert task.distance_to_goal(task.start.xy) >= 2.0
+    assert not task.oracle().at_goal(task.start.xy)
+
+
+def test_object_goal_camera_expert_is_for_ground_bodies(scene):
+    with pytest.raises(TaskSetupError, match="ground bodies"):
+        uav = BodySpec(0.25, Family.UAV)
+        tasks.make(ObjectGoalTaskConfig(expert_view="cameras"), scene, uav, np.random.default_rng(0))
+
+
+def test_object_goal_camera_expert_reaches_the_object():
+    from lab.config import validate
+    from lab.runner.episode import run_episode
+    from lab.types import Outcome
+
+    scene_cfg = {"type": "indoor", "rooms": 1, "size": [6.0, 5.0], "furniture_per_room": 4}
+    cfg = validate({"seed": 3, "scene": scene_cfg, "task": {"type": "object_goal", "expert_view": "cameras"}})
+    rec = run_episode(cfg, 0)
+    assert rec.outcome == Outcome.SUCCESS, rec.reason
+    assert 0.3 < rec.metrics["spl"] <= 1.0
