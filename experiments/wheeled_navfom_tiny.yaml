@@ -1,14 +1,14 @@
 # navfom-tiny, the NavFoM checkpoint shipped with the lab (trained on CPU from lab demonstrations, see
-# experiments/navfom_tiny), drives the wheeled robot with four cameras to a named object in a 3-room flat.
+# experiments/navfom_tiny), drives the wheeled robot with four cameras to a named object in a 6 x 5 m studio.
 # `policy: {type: navfom}` alone loads it; `checkpoint: null` runs the tiny preset with random weights.
 name: wheeled_navfom_tiny
 seed: 7
 episodes: 5
 scene:
   type: indoor
-  rooms: 3
-  size: [8.0, 6.0]
-  furniture_per_room: 2
+  rooms: 1
+  size: [6.0, 5.0]
+  furniture_per_room: 4
 robot:
   type: wheeled
   cameras:
@@ -25,4 +25,4 @@ task:
   min_distance: 2.0
 runner:
   policy_hz: 2
-  max_time_s: 60
+  max_time_s: 40

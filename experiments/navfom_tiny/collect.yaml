@@ -1,8 +1,9 @@
-# Demonstrations navfom-tiny is trained on: the expert drives every body through one-room studios (6 x 5 m, four pieces of furniture) with a new
-# randomised camera rig per episode (1-8 cameras, 0.6-1.5 m, HFoV 75-120 deg; UAVs front/left/right/rear),
-# one sample per planning step (2 Hz), DART-style plan noise on 30 % of the steps, QA pairs from the scene.
+# Demonstrations navfom-tiny is trained on: the expert drives every body through one-room 6 x 5 m studios with
+# four pieces of furniture (on the ground it finds objects with its cameras only), with a new randomised
+# camera rig per episode (1-8 cameras, 0.6-1.5 m, HFoV 75-120 deg; UAVs front/left/right/rear), one sample per
+# planning step (2 Hz), DART-style plan noise on 30 % of the steps, QA pairs from the scene.
 # Training seeds (1000+) are disjoint from the evaluation seeds in evaluate.yaml.
-#   navlab collect experiments/navfom_tiny/collect.yaml      (~20 min on 2 cores; resumable)
+#   navlab collect experiments/navfom_tiny/collect.yaml      (~21 min on 2 cores; resumable)
 name: navfom_tiny_demos
 out: data/navfom_tiny
 seed: 0

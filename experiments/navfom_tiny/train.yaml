@@ -3,7 +3,8 @@
 # projector, TVI, 2-layer Qwen2, planning head), nav + QA co-training with L = 10 L_nav + L_QA.
 # Stage 1 sees the front camera only with a short history (budget 160: ~160 tokens a sample): with the full
 # 1-8 camera sequences (300-770 tokens) the tiny model stayed on the mean plan for 1000 steps, with short
-# ones it starts using the image within ~100 steps (README, "Training navfom-tiny").
+# ones it starts using the image within ~100 steps (measured on the earlier 3-room data; README, "Data,
+# training and the shipped checkpoint").
 #   navlab collect experiments/navfom_tiny/collect.yaml
 #   navlab train experiments/navfom_tiny/train.yaml             (or --nproc 2: torchrun, gloo)
 #   navlab train experiments/navfom_tiny/train_multicam.yaml
