@@ -11,6 +11,8 @@ interface.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy import ndimage
 
@@ -25,6 +27,9 @@ TURN_WEIGHT = 0.6  # [m/rad] a frontier behind the body costs as much as one thi
 MIN_DISTANCE = 1.0  # [m] nearer frontier cells (the edges of the view cone at the body's side) are chosen last
 REACHED = 0.35  # [m] a frontier target this close is reached; if it is still a frontier, it is given up
 SNAP = 6  # cells: a body off the free space plans from the nearest free cell within this many
+OBSERVE_MOVE = 0.1  # [m] the oracle looks again after the body moved this far
+OBSERVE_TURN = math.radians(5.0)  # [rad] or turned this much
+OBSERVE_PERIOD = 0.5  # [s] or this long after the last look
 
 
 class SearchOracle:
@@ -54,6 +59,7 @@ class SearchOracle:
         self.pose: Pose | None = None
         self.given_up = np.zeros(self.grid.shape, dtype=bool)
         self._target: tuple[int, int] | None = None
+        self._last_look: tuple[Pose, float] | None = None  # pose and time [s] of the last observe()
 
     # -- observation
     def observe(self, pose: Pose) -> None:
@@ -72,6 +78,20 @@ class SearchOracle:
         if new:
             self.seen += new
             self.approach = self._approach_oracle(self.seen)
+
+    def follow(self, pose: Pose, t: float) -> None:
+        """Per control step at time ``t`` [s]: look again (:meth:`observe`) once the body moved, turned, or a
+        while passed since the last look; in between only the pose "is it in view now" asks about moves (rays
+        and view fans are too costly for every step)."""
+        if self._last_look is not None:
+            last, t_last = self._last_look
+            moved = math.hypot(pose.x - last.x, pose.y - last.y) >= OBSERVE_MOVE
+            turned = abs(math.remainder(pose.yaw - last.yaw, 2 * math.pi)) >= OBSERVE_TURN
+            if not (moved or turned or t - t_last >= OBSERVE_PERIOD):
+                self.pose = pose
+                return
+        self.observe(pose)
+        self._last_look = (pose, t)
 
     def _sees(self, pose: Pose, obj: SceneObject) -> bool:
         points = box_points(obj.position, obj.yaw, obj.half_extents)

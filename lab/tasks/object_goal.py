@@ -8,17 +8,14 @@ of sight: the map expert turns left or right towards it, and the mean of the two
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from lab.config.schema import ObjectGoalTaskConfig
 from lab.tasks import TASKS
 from lab.tasks.base import BodySpec, GoalTask, TaskSetupError
 from lab.tasks.exploration import SearchOracle
-from lab.tasks.object_search import OBSERVE_MOVE, OBSERVE_PERIOD, OBSERVE_TURN
 from lab.tasks.targets import object_goal_oracle
-from lab.types import Pose, RobotState, SceneObject
+from lab.types import RobotState, SceneObject
 
 
 @TASKS.register("object_goal")
@@ -55,22 +52,13 @@ class ObjectGoalTask(GoalTask):
                 raise TaskSetupError("expert_view: cameras is for ground bodies")
             self.search = SearchOracle(scene, robot_radius, body.rig, self._oracle, candidates, cfg.view_range)
             self._oracle = self.search  # type: ignore[assignment]
-            self.search.observe(self.start)
-            self._last_look: tuple[Pose, float] = (self.start, 0.0)
+            self.search.follow(self.start, 0.0)
 
     def update(self, state: RobotState) -> None:
-        """Closest approach; with ``expert_view: cameras``, the expert's view after the body moved or turned."""
+        """Closest approach; with ``expert_view: cameras``, what the expert's cameras see."""
         super().update(state)
-        if self.search is None:
-            return
-        pose, (last, t_last) = state.pose, self._last_look
-        moved = math.hypot(pose.x - last.x, pose.y - last.y) >= OBSERVE_MOVE
-        turned = abs(math.remainder(pose.yaw - last.yaw, 2 * math.pi)) >= OBSERVE_TURN
-        if moved or turned or state.t - t_last >= OBSERVE_PERIOD:
-            self.search.observe(pose)
-            self._last_look = (pose, state.t)
-        else:
-            self.search.pose = pose
+        if self.search is not None:
+            self.search.follow(state.pose, state.t)
 
     def goal_points(self) -> np.ndarray:
         return np.array([o.position[:2] for o in self.targets], dtype=float)

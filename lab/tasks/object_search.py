@@ -30,9 +30,6 @@ TEMPLATES = (
     "there is {a} {obj} somewhere; find it",
     "find {a} {obj} and wait next to it",
 )
-OBSERVE_MOVE = 0.1  # [m] the oracle looks again after the body moved this far
-OBSERVE_TURN = math.radians(5.0)  # [rad] or turned this much
-OBSERVE_PERIOD = 0.5  # [s] or this long after the last look
 START_TRIES = 200
 START_CLEARANCE = 0.05  # [m] beyond the body radius at the start (more would shut 1 m doors to a 0.45 m body)
 MAX_TARGETS = 8  # random objects tried before the episode is a setup failure
@@ -73,8 +70,7 @@ class ObjectSearchTask(GoalTask):
                     continue
             else:
                 raise TaskSetupError(f"no object of scene {scene.seed} can be searched for")
-        self.search.observe(self.start)
-        self._last_look = (self.start, 0.0)
+        self.search.follow(self.start, 0.0)
         phrase, targets = self.phrase, self.targets
         # "the" for one object ("the large grey bookcase"), "a" where several fit ("a plant").
         unique = len(targets) == 1 or any(phrase.startswith(w) for words in SIZE_WORDS.values() for w in words)
@@ -110,14 +106,7 @@ class ObjectSearchTask(GoalTask):
     def update(self, state: RobotState) -> None:
         """Closest approach, and the oracle's view after the body moved, turned, or a while passed."""
         super().update(state)
-        pose, (last, t_last) = state.pose, self._last_look
-        moved = math.hypot(pose.x - last.x, pose.y - last.y) >= OBSERVE_MOVE
-        turned = abs(math.remainder(pose.yaw - last.yaw, 2 * math.pi)) >= OBSERVE_TURN
-        if moved or turned or state.t - t_last >= OBSERVE_PERIOD:
-            self.search.observe(pose)
-            self._last_look = (pose, state.t)
-        else:
-            self.search.pose = pose  # the view is not redrawn, but "is it in view now" asks about this pose
+        self.search.follow(state.pose, state.t)
 
     def verdict(self, state: RobotState, event: str) -> tuple[Outcome, str] | None:
         """On the stop plan: success within the radius with a goal object in view; time up keeps the timeout."""
