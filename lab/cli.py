@@ -26,14 +26,7 @@ def _parser() -> argparse.ArgumentParser:
 
     def add_config_args(p: argparse.ArgumentParser) -> None:
         p.add_argument("file", help="experiment YAML")
-        p.add_argument(
-            "--set",
-            dest="overrides",
-            action="append",
-            default=[],
-            metavar="PATH=VALUE",
-            help="override a config field, e.g. --set robot.mass=8 (repeatable)",
-        )
+        sweep_cli.add_override_arg(p, "robot.mass=8")
 
     run = sub.add_parser("run", help="run an experiment (resumes a finished part)")
     add_config_args(run)

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import argparse
 
+from lab.sweep.cli import add_override_arg
+
 
 def add_parser(sub) -> None:
     """Register ``collect`` on the ``navlab`` subparsers."""
     p = sub.add_parser("collect", help="record expert demonstrations into a Parquet dataset (resumable)")
     p.add_argument("file", help="collection YAML (sources, rig randomisation, QA, noise)")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE")
+    add_override_arg(p, "workers=1")
     p.add_argument("--out", default=None, help="dataset directory (default: the file's `out`)")
     p.add_argument("--workers", type=int, default=None, help="parallel rollout processes")
     p.add_argument("--quiet", action="store_true")

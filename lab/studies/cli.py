@@ -7,6 +7,7 @@ import importlib
 import sys
 
 from lab.config import ConfigError
+from lab.sweep.cli import add_executor_args, add_override_arg
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -15,19 +16,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("file", help="study YAML")
     p.add_argument("--quick", action="store_true", help="the study's quick size (minutes on 2 cores)")
     p.add_argument("--out", default=None, help="root of run directories (default: the study's out, else runs)")
-    p.add_argument(
-        "--set",
-        dest="overrides",
-        action="append",
-        default=[],
-        metavar="PATH=VALUE",
-        help="override a study field, e.g. --set base.policy.type=navfom (repeatable)",
-    )
-    ex = p.add_mutually_exclusive_group()
-    ex.add_argument("--serial", action="store_true", help="run episodes one after another in this process")
-    ex.add_argument("--workers", type=int, default=None, help="local process pool size (default: every core)")
-    ex.add_argument("--ray", action="store_true", help="run episodes as Ray tasks on a local Ray")
-    ex.add_argument("--address", default=None, help="Ray cluster address (implies --ray)")
+    add_override_arg(p, "base.policy.type=navfom")
+    add_executor_args(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
 

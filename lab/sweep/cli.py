@@ -30,22 +30,21 @@ def _workers(text: str) -> int:
     return n
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:
-    """Add the ``sweep`` subcommand to ``navlab``'s subparsers."""
-    p = sub.add_parser(
-        "sweep",
-        help="run every cell of an experiment's sweep: block (local process pool by default, or Ray); resumable",
-    )
-    p.add_argument("file", help="experiment YAML with a sweep: block (without one: a single cell)")
+def add_override_arg(p: argparse.ArgumentParser, example: str = "episodes=10") -> None:
+    """``--set PATH=VALUE`` (repeatable) into ``args.overrides``, shared by every command that reads a YAML."""
     p.add_argument(
         "--set",
         dest="overrides",
         action="append",
         default=[],
         metavar="PATH=VALUE",
-        help="override a base config field, e.g. --set episodes=10 (repeatable; swept paths win)",
+        help=f"override a field of the file, e.g. --set {example} (repeatable)",
     )
-    p.add_argument("--out", default=None, help="root of run directories (default: output.dir)")
+
+
+def add_executor_args(p: argparse.ArgumentParser) -> None:
+    """Where episodes run, as :func:`executor_of` reads it: ``--serial``, ``--ray`` or ``--address`` (one of
+    them), and ``--workers``."""
     where = p.add_mutually_exclusive_group()
     where.add_argument("--serial", action="store_true", help="run episodes one by one in this process")
     where.add_argument("--ray", action="store_true", help="one Ray task per episode on a local Ray")
@@ -56,6 +55,18 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="Ray cluster: host:port (this machine is a node) or ray://host:port",
     )
     p.add_argument("--workers", type=_workers, default=None, help="pool processes / local Ray CPUs (default: cores)")
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Add the ``sweep`` subcommand to ``navlab``'s subparsers."""
+    p = sub.add_parser(
+        "sweep",
+        help="run every cell of an experiment's sweep: block (local process pool by default, or Ray); resumable",
+    )
+    p.add_argument("file", help="experiment YAML with a sweep: block (without one: a single cell)")
+    add_override_arg(p, "episodes=10 (swept paths win)")
+    p.add_argument("--out", default=None, help="root of run directories (default: output.dir)")
+    add_executor_args(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar or table")
 
 

@@ -10,6 +10,8 @@ import argparse
 import subprocess
 import sys
 
+from lab.sweep.cli import add_executor_args, add_override_arg
+
 
 def add_parser(sub) -> None:
     """Register ``train`` on the ``navlab`` subparsers."""
@@ -20,7 +22,7 @@ def add_parser(sub) -> None:
 
 def _args(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", help="training YAML")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE")
+    add_override_arg(p, "steps=100")
     p.add_argument("--quiet", action="store_true")
 
 
@@ -65,13 +67,9 @@ def add_eval_parser(sub) -> None:
     """Register ``evaluate`` (closed-loop SR / SPL on held-out scenes) on the ``navlab`` subparsers."""
     p = sub.add_parser("evaluate", help="closed-loop SR / SPL of policies x rigs on held-out scenes")
     p.add_argument("file", help="evaluation YAML (tasks, policies, rigs, seed)")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE")
+    add_override_arg(p, "seed=11")
     p.add_argument("--quick", action="store_true", help="quick_episodes per cell instead of episodes")
-    where = p.add_mutually_exclusive_group()
-    where.add_argument("--serial", action="store_true", help="episodes one by one in this process")
-    where.add_argument("--ray", action="store_true", help="one Ray task per episode on a local Ray")
-    where.add_argument("--address", default=None, help="Ray cluster address (host:port or ray://host:port)")
-    p.add_argument("--workers", type=int, default=None, help="pool processes (default: cores)")
+    add_executor_args(p)
     p.add_argument("--quiet", action="store_true")
 
 
