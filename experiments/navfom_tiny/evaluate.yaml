@@ -1,5 +1,5 @@
 # Closed-loop evaluation of navfom-tiny on held-out scenes: seed 7 here, training sources use seeds
-# 1000-1005 and 2000-2002 (collect.yaml, collect_dagger.yaml), and the run checks that no evaluated scene seed
+# 1000-1006 and 2000-2002 (collect.yaml, collect_dagger.yaml), and the run checks that no evaluated scene seed
 # occurs in the training data. The studio tasks are the ones navfom-tiny is trained on; the 3-room flat is harder.
 # Every task runs as a sweep over policy x rig (local process pool; --ray for Ray).
 #   navlab evaluate experiments/navfom_tiny/evaluate.yaml           (~14 min on 2 cores)

@@ -535,6 +535,11 @@ class ObjectGoalTaskConfig(Section):
         "policy that sees only its frames can imitate)",
     )
     view_range: float = Field(6.0, gt=0.5, le=30.0, description='"cameras": farthest the object counts as seen [m]')
+    search: Literal["look_around", "frontier"] = Field(
+        "look_around",
+        description='"cameras": "look_around" first turns left on the spot for a full circle (a rule a policy can '
+        'learn from its current frame), then explores frontiers if it saw nothing; "frontier": frontiers at once',
+    )
 
 
 class DrivingTaskConfig(Section):

@@ -54,13 +54,14 @@ def plan_jobs(cfg: CollectConfig, base_dir: Path, skip: set[str]) -> list[Episod
                 f"sources.{src.name}: {path} drives policy {exp.policy.type!r}; demonstrations need expert"
             )
         family = _FAMILY_OF_ROBOT.get(exp.robot.type, "indoor")
+        rig_spec = src.rig or cfg.rig
         for i in range(src.episodes):
             key = f"{src.name}/{i}"
             if key in skip:
                 continue
             episode_cfg = exp
-            if cfg.rig.enabled:
-                rig = random_rig(cfg.rig, family, episode_rng(cfg.seed, key))
+            if rig_spec.enabled:
+                rig = random_rig(rig_spec, family, episode_rng(cfg.seed, key))
                 robot = exp.robot.model_validate({**exp.robot.model_dump(), "cameras": rig})
                 episode_cfg = exp.model_copy(update={"robot": robot})
             jobs.append(EpisodeJob(key, src.name, i, episode_cfg, cfg))

@@ -102,6 +102,8 @@ class SourceConfig(_Section):
         seed: the experiment's seed for this source (episode seeds derive from it); keep training and
             evaluation seeds apart so evaluation scenes are held out.
         overrides: ``--set``-style ``path=value`` strings applied to the experiment.
+        rig: this source's camera randomisation (null: the collection's ``rig``), e.g. front-camera-only
+            episodes whose expert sees exactly what a one-camera policy will see.
     """
 
     name: str = Field(..., min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
@@ -109,6 +111,7 @@ class SourceConfig(_Section):
     episodes: int = Field(..., ge=1, le=100000)
     seed: int = Field(1000, ge=0)
     overrides: list[str] = Field(default_factory=list)
+    rig: RigRandomization | None = None
 
 
 class CollectConfig(_Section):

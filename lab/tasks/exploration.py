@@ -4,7 +4,12 @@ The oracle keeps what the body's cameras have seen of the floor (:func:`lab.task
 whether a goal object has been in view (PyBullet rays, :func:`lab.tasks.visibility.visible`). Until then its
 path leads to the nearest frontier (Yamauchi 1997: a traversable seen cell next to unseen floor), weighing
 geodesic distance with how far the body must turn; once the object has been seen it leads to that object,
-and at the end turns the body until the object is in view. The task feeds it every control step
+and at the end turns the body until the object is in view.
+
+With ``look_around`` the search starts with a full turn to the left on the spot: every start then begins the
+same way, and "turn left until the object is in view, then go to it" is a rule a policy that sees only its
+current frame can imitate (a frontier's choice depends on a map of everything seen so far). Only a full turn
+that saw nothing hands over to the frontiers. The task feeds it every control step
 (:meth:`SearchOracle.observe`), so the expert (:mod:`lab.policies.expert`) needs nothing beyond the oracle
 interface.
 """
@@ -30,6 +35,8 @@ SNAP = 6  # cells: a body off the free space plans from the nearest free cell wi
 OBSERVE_MOVE = 0.1  # [m] the oracle looks again after the body moved this far
 OBSERVE_TURN = math.radians(5.0)  # [rad] or turned this much
 OBSERVE_PERIOD = 0.5  # [s] or this long after the last look
+LOOK_AROUND = 2 * math.pi  # [rad] the look-around turn: a full circle
+LOOK_AHEAD = 0.5  # [m] the look-around's path point, to the body's left: the expert turns on the spot to it
 
 
 class SearchOracle:
@@ -42,10 +49,18 @@ class SearchOracle:
         goal: the goal oracle over every object that matches the description (distances and success).
         targets: those objects.
         view_range: farthest an object or floor cell counts as seen [m].
+        look_around: begin with a full turn to the left on the spot before going to frontiers.
     """
 
     def __init__(
-        self, scene, radius: float, rig: Rig | None, goal: GoalOracle, targets: list[SceneObject], view_range: float
+        self,
+        scene,
+        radius: float,
+        rig: Rig | None,
+        goal: GoalOracle,
+        targets: list[SceneObject],
+        view_range: float,
+        look_around: bool = False,
     ) -> None:
         self.scene, self.radius, self.rig, self.goal = scene, radius, rig, goal
         self.targets, self.view_range = targets, view_range
@@ -60,6 +75,8 @@ class SearchOracle:
         self.given_up = np.zeros(self.grid.shape, dtype=bool)
         self._target: tuple[int, int] | None = None
         self._last_look: tuple[Pose, float] | None = None  # pose and time [s] of the last observe()
+        self.turned = 0.0 if look_around else LOOK_AROUND  # [rad] of the look-around turn done so far
+        self._last_yaw: float | None = None
 
     # -- observation
     def observe(self, pose: Pose) -> None:
@@ -83,6 +100,9 @@ class SearchOracle:
         """Per control step at time ``t`` [s]: look again (:meth:`observe`) once the body moved, turned, or a
         while passed since the last look; in between only the pose "is it in view now" asks about moves (rays
         and view fans are too costly for every step)."""
+        if self._last_yaw is not None and self.turned < LOOK_AROUND:
+            self.turned += max(math.remainder(pose.yaw - self._last_yaw, 2 * math.pi), 0.0)  # left turns count
+        self._last_yaw = pose.yaw
         if self._last_look is not None:
             last, t_last = self._last_look
             moved = math.hypot(pose.x - last.x, pose.y - last.y) >= OBSERVE_MOVE
@@ -110,6 +130,11 @@ class SearchOracle:
         return self.goal.target
 
     @property
+    def looking_around(self) -> bool:
+        """True while the look-around turn is under way and no goal object has been seen."""
+        return self.approach is None and self.turned < LOOK_AROUND
+
+    @property
     def explored_fraction(self) -> float:
         """Share of the traversable cells that some camera has seen."""
         return float((self.known & self.free).sum() / max(int(self.free.sum()), 1))
@@ -129,9 +154,13 @@ class SearchOracle:
         return self.pose is not None and self.in_view(self.pose)
 
     def path(self, xy: np.ndarray) -> np.ndarray:
-        """To the nearest frontier while no goal object has been seen; then to the seen object; at it, a short
-        step towards it (the expert turns on the spot to face it)."""
+        """A point to the body's left during the look-around (the expert turns on the spot towards it); to the
+        nearest frontier while no goal object has been seen; then to the seen object; at it, a short step
+        towards it (the expert turns on the spot to face it)."""
         here = np.asarray(xy, dtype=float)[:2]
+        if self.looking_around and self.pose is not None:
+            left = self.pose.yaw + math.pi / 2
+            return np.vstack([here, here + LOOK_AHEAD * np.array([math.cos(left), math.sin(left)])])
         if self.approach is None:
             return self._frontier_path(here)
         if self.approach.at_goal(here):

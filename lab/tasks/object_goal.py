@@ -1,9 +1,10 @@
 """ObjectNav: "go to the red chair". Success within ``success_radius`` of the object's footprint.
 
 The expert knows where the object is (``expert_view: map``), or only what the body's cameras have shown it
-(``expert_view: cameras``: :class:`lab.tasks.exploration.SearchOracle` explores frontiers until the object is
-in view, then goes to it). A policy that sees only its frames cannot imitate the first where the object is out
-of sight: the map expert turns left or right towards it, and the mean of the two is no turn at all.
+(``expert_view: cameras``: :class:`lab.tasks.exploration.SearchOracle` turns left on the spot for a full
+circle, explores frontiers if that showed nothing, until the object is in view, then goes to it). A policy
+that sees only its frames cannot imitate the map expert where the object is out of sight: it turns left or
+right towards it, and the mean of the two is no turn at all.
 """
 
 from __future__ import annotations
@@ -50,7 +51,15 @@ class ObjectGoalTask(GoalTask):
         if cfg.expert_view == "cameras":
             if body.dims != 2:
                 raise TaskSetupError("expert_view: cameras is for ground bodies")
-            self.search = SearchOracle(scene, robot_radius, body.rig, self._oracle, candidates, cfg.view_range)
+            self.search = SearchOracle(
+                scene,
+                robot_radius,
+                body.rig,
+                self._oracle,
+                candidates,
+                cfg.view_range,
+                look_around=cfg.search == "look_around",
+            )
             self._oracle = self.search  # type: ignore[assignment]
             self.search.follow(self.start, 0.0)
 

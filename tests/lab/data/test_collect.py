@@ -81,6 +81,23 @@ def test_rig_randomisation_ranges_and_uav_layout():
     assert [c["azimuth_deg"] for c in uav] == [0.0, 90.0, 180.0, 270.0]
 
 
+def test_a_source_rig_replaces_the_collection_rig(tmp_path):
+    from lab.data.collect import plan_jobs
+    from lab.data.config import load_collect_config
+
+    sources = [
+        {"name": "front", "experiment": "flat.yaml", "episodes": 20, "seed": 1000, "rig": {"cameras": [1, 1]}},
+        {"name": "many", "experiment": "flat.yaml", "episodes": 20, "seed": 1001},
+    ]
+    cfg, base = load_collect_config(str(write_collection(tmp_path, sources=sources)))
+    counts: dict[str, set[int]] = {"front": set(), "many": set()}
+    for job in plan_jobs(cfg, base, set()):
+        counts[job.source].add(len(job.cfg.robot.cameras))
+        assert job.cfg.robot.cameras[0].azimuth_deg == 0.0
+    assert counts["front"] == {1}
+    assert counts["many"] == {1, 2, 3}  # the collection's rig: 1 to 3 cameras
+
+
 def test_perturbed_plan_starts_at_the_body_and_turns_by_the_offset():
     plan = np.zeros((8, 4))
     plan[:, 0] = 0.25 * np.arange(1, 9)

@@ -64,18 +64,22 @@ def test_point_goal_distance_band_and_instruction(scene):
     assert math.hypot(gx - task.goal[0], gy - task.goal[1]) < 0.1
 
 
-def test_object_goal_camera_expert_explores_before_it_sees_the_object(scene):
+def _unseen_start(scene, cfg):
+    """A camera-view object-goal task (front camera) whose object is out of view at the start."""
     from lab.tasks.visibility import DEFAULT_RIG
 
     body = BodySpec(0.25, rig=DEFAULT_RIG)
-    cfg = ObjectGoalTaskConfig(expert_view="cameras", min_distance=2.0)
-    for seed in range(6):  # a start with the object out of the front camera's view
+    for seed in range(6):
         task = tasks.make(cfg, scene, body, np.random.default_rng(seed))
         if not task.search.in_view(task.start):
-            break
-    else:
-        pytest.fail("every start sees its object")
-    assert task.search.seen == [] and task.search.approach is None
+            return task
+    pytest.fail("every start sees its object")
+
+
+def test_object_goal_camera_expert_explores_before_it_sees_the_object(scene):
+    cfg = ObjectGoalTaskConfig(expert_view="cameras", min_distance=2.0, search="frontier")
+    task = _unseen_start(scene, cfg)
+    assert task.search.seen == [] and task.search.approach is None and not task.search.looking_around
     # Unseen: the path leads to a frontier of the seen floor, not along the map's shortest path to the object.
     path = task.oracle().path(task.start.xy)
     assert not task.in_goal(path[-1])
@@ -83,6 +87,42 @@ def test_object_goal_camera_expert_explores_before_it_sees_the_object(scene):
     # Success and SPL still measure the object itself.
     assert task.distance_to_goal(task.start.xy) >= 2.0
     assert not task.oracle().at_goal(task.start.xy)
+
+
+def test_object_goal_look_around_turns_left_a_full_circle_then_explores(scene):
+    from lab.config.schema import ExpertPolicyConfig
+    from lab.policies.expert import TURN_STEP, ExpertPolicy
+    from lab.tasks.visibility import DEFAULT_RIG
+    from lab.types import Observation, Pose
+
+    task = _unseen_start(scene, ObjectGoalTaskConfig(expert_view="cameras", min_distance=2.0))
+    search = task.search
+    assert search.looking_around and search.turned == 0.0
+    expert = ExpertPolicy(ExpertPolicyConfig(), Family.INDOOR, 0)
+    expert.reset(task.instruction, None, task.oracle())
+    pose, t = task.start, 0.0
+    # Unseen, the expert turns left on the spot: zero positions, yaw 15, 30, ... 90 degrees.
+    plan = expert.act(Observation(t, (), task.instruction, DEFAULT_RIG, pose))
+    assert np.allclose(plan.points[:, :3], 0.0)
+    assert plan.points[:, 3] == pytest.approx(np.minimum(np.arange(1, 9) * TURN_STEP, math.pi / 2), abs=1e-6)
+    # Right turns do not count towards the circle; left turns do, until the full circle hands over.
+    left = 0.0
+    for k in range(1, 200):
+        if not search.looking_around:
+            break
+        t += 0.1
+        step = math.radians(5) if k % 10 else -math.radians(20)
+        left += max(step, 0.0)
+        pose = Pose(pose.x, pose.y, pose.z, pose.yaw + step)
+        search.follow(pose, t)
+    assert search.turned == pytest.approx(left)
+    if search.approach is None:  # a full circle saw nothing: the frontiers take over
+        assert search.turned >= 2 * math.pi
+        path = task.oracle().path(pose.xy)
+        assert search.frontiers()[tuple(scene.occupancy.to_cell(path[-1]))]
+    else:  # the turn brought the object into view: the path now leads to it
+        assert search.turned < 2 * math.pi
+        assert task.in_goal(task.oracle().path(pose.xy)[-1])
 
 
 def test_object_goal_camera_expert_is_for_ground_bodies(scene):
