@@ -1,12 +1,13 @@
-# Training navfom-tiny, stage 2 of 2: from stage 1's model (train.yaml), on the demonstrations plus the DAgger
-# round (collect_dagger.yaml), 1-4 cameras per episode (the front one and a random subset of the others) with
-# a longer history (budget 400). The result is the shipped checkpoint:
-#   cp runs/train/navfom_tiny_multicam/model/* lab/navfom/checkpoints/navfom-tiny/
+# Training navfom-tiny, optional stage 2: from the last stage-1 model (train_dagger3.yaml), on the
+# demonstrations plus the DAgger rounds, 1-4 cameras per episode (the front one and a random subset of the
+# others) with a longer history (budget 400). Not part of the shipped checkpoint's recipe: navfom-tiny is
+# train_dagger3.yaml's model (README, "Data, training and the shipped checkpoint").
+#   navlab train experiments/navfom_tiny/train_multicam.yaml
 name: navfom_tiny_multicam
-data: [data/navfom_tiny, data/navfom_tiny_dagger]
+data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3]
 out: runs/train/navfom_tiny_multicam
 model:
-  checkpoint: runs/train/navfom_tiny/model
+  checkpoint: runs/train/navfom_tiny_dagger3/model
 seed: 1
 steps: 800
 batch_size: 32

@@ -1,7 +1,8 @@
 """Checkpoints shipped with the lab (pure python: the config schema resolves names without torch).
 
 ``navfom-tiny`` is the tiny NavFoM trained on CPU from lab demonstrations (``experiments/navfom_tiny``:
-``collect.yaml`` -> ``train.yaml``); its files live in ``lab/navfom/checkpoints/navfom-tiny``.
+``collect.yaml`` -> ``train.yaml``, then three DAgger rounds ``collect_daggerN.yaml`` -> ``train_daggerN.yaml``);
+its files live in ``lab/navfom/checkpoints/navfom-tiny``.
 """
 
 from __future__ import annotations
