@@ -1,4 +1,4 @@
-# Training navfom-tiny, stage 1 (then three DAgger rounds: train_dagger*.yaml), on CPU from the demonstrations of
+# Training navfom-tiny, stage 1 (then DAgger rounds: train_dagger*.yaml), on CPU from the demonstrations of
 # collect.yaml: the tiny preset (DINOv2 + SigLIP towers frozen at their seeded random init; trainable
 # projector, TVI, 2-layer Qwen2, planning head), nav + QA co-training with L = 10 L_nav + L_QA.
 # Stage 1 sees the front camera only with a short history (budget 160: ~160 tokens a sample): with the full
@@ -10,7 +10,7 @@
 #   navlab collect experiments/navfom_tiny/collect_dagger.yaml  ->  navlab train .../train_dagger.yaml
 #   navlab collect experiments/navfom_tiny/collect_dagger2.yaml ->  navlab train .../train_dagger2.yaml
 #   navlab collect experiments/navfom_tiny/collect_dagger3.yaml ->  navlab train .../train_dagger3.yaml
-#   cp runs/train/navfom_tiny_dagger3/model/* lab/navfom/checkpoints/navfom-tiny/
+#   cp runs/train/navfom_tiny_dagger2/model/* lab/navfom/checkpoints/navfom-tiny/   (1c: best on validate.yaml)
 name: navfom_tiny
 data: [data/navfom_tiny]
 out: runs/train/navfom_tiny

@@ -1,7 +1,7 @@
 """Checkpoints shipped with the lab (pure python: the config schema resolves names without torch).
 
 ``navfom-tiny`` is the tiny NavFoM trained on CPU from lab demonstrations (``experiments/navfom_tiny``:
-``collect.yaml`` -> ``train.yaml``, then three DAgger rounds ``collect_daggerN.yaml`` -> ``train_daggerN.yaml``);
+``collect.yaml`` -> ``train.yaml``, then two DAgger rounds ``collect_dagger[2].yaml`` -> ``train_dagger[2].yaml``);
 its files live in ``lab/navfom/checkpoints/navfom-tiny``.
 """
 
