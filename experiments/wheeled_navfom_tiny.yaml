@@ -1,5 +1,6 @@
 # navfom-tiny, the NavFoM checkpoint shipped with the lab (trained on CPU from lab demonstrations, see
-# experiments/navfom_tiny), drives the wheeled robot with four cameras to a named object in a 6 x 5 m studio.
+# experiments/navfom_tiny), drives the wheeled robot with its front camera (the rig it was trained with) to a
+# named object in a 6 x 5 m studio.
 # `policy: {type: navfom}` alone loads it; `checkpoint: null` runs the tiny preset with random weights.
 name: wheeled_navfom_tiny
 seed: 7
@@ -12,10 +13,7 @@ scene:
 robot:
   type: wheeled
   cameras:
-    - {azimuth_deg: 0, height: 1.0, pitch_deg: -10}
-    - {azimuth_deg: 90, height: 1.0, pitch_deg: -10}
-    - {azimuth_deg: 180, height: 1.0, pitch_deg: -10}
-    - {azimuth_deg: 270, height: 1.0, pitch_deg: -10}
+    - {azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}
 policy:
   type: navfom
   checkpoint: navfom-tiny
