@@ -152,12 +152,14 @@ class _HangAfter:
 def test_server_hanging_mid_episode_brakes_from_the_current_state():
     srv, _ = start_server(wrap=lambda app: _HangAfter(app, 4))
     try:
-        cfg = {"type": "remote", "url": srv.url, "token_env": TOKEN_ENV, "timeout_s": 0.3, "retries": 1,
+        # 1 s: well under the 2 s hang, and well over an answer on two loaded cores (0.3 s once timed out the
+        # fourth, answered, request while the other test worker was busy)
+        cfg = {"type": "remote", "url": srv.url, "token_env": TOKEN_ENV, "timeout_s": 1.0, "retries": 1,
                "backoff_s": 0.01}  # fmt: skip
         rec = run_episode(validate({**EPISODE, "policy": cfg, "runner": {"max_time_s": 10.0}}), 0)
     finally:
         srv.stop()
-    assert rec.outcome == Outcome.POLICY_UNREACHABLE and "no answer within 0.3 s" in rec.reason
+    assert rec.outcome == Outcome.POLICY_UNREACHABLE and "no answer within 1 s" in rec.reason
     t, ex = rec.arrays["t"], rec.arrays["executed"]
     t_fail = rec.arrays["request_t_obs"][4]  # the fifth request never came back
     assert t_fail == pytest.approx(2.0) and np.isfinite(rec.arrays["request_arrival_t"][4])
