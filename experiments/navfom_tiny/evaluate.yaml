@@ -3,7 +3,7 @@
 # no evaluated scene seed occurs in the training data. The studio tasks are the ones navfom-tiny is trained
 # on; the 3-room flat is harder.
 # Every task runs as a sweep over policy x rig (local process pool; --ray for Ray).
-#   navlab evaluate experiments/navfom_tiny/evaluate.yaml           (~14 min on 2 cores)
+#   navlab evaluate experiments/navfom_tiny/evaluate.yaml           (~16 min on 2 cores)
 #   navlab evaluate experiments/navfom_tiny/evaluate.yaml --quick   (2 episodes per cell)
 name: navfom_tiny
 seed: 7
