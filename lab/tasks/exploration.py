@@ -36,7 +36,9 @@ OBSERVE_MOVE = 0.1  # [m] the oracle looks again after the body moved this far
 OBSERVE_TURN = math.radians(5.0)  # [rad] or turned this much
 OBSERVE_PERIOD = 0.5  # [s] or this long after the last look
 LOOK_AROUND = 2 * math.pi  # [rad] the look-around turn: a full circle
-LOOK_AHEAD = 0.5  # [m] the look-around's path point, to the body's left: the expert turns on the spot to it
+# [m] the look-around's path point, 90 deg to the body's left: past the expert's turn-in-place threshold (60 deg
+# by default), so the expert turns on the spot towards it rather than driving there
+LOOK_AHEAD = 0.5
 
 
 class SearchOracle:
