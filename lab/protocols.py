@@ -127,7 +127,11 @@ class Controller(Protocol):
 
 @runtime_checkable
 class Oracle(Protocol):
-    """Privileged shortest-path knowledge of an episode's goal, for experts and metrics."""
+    """Privileged shortest-path knowledge of an episode's goal, for experts and metrics.
+
+    Optional hook ``aim(stop_margin)``: the expert's ``stop_margin`` [m], how far inside the success radius
+    ``at_goal`` and ``path`` lead (goal oracles offer it; success and ``distance`` do not change).
+    """
 
     def distance(self, xy: np.ndarray) -> float:
         """Geodesic distance [m] from ``xy`` to the goal region (inf when unreachable)."""

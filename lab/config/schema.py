@@ -372,7 +372,11 @@ class ExpertPolicyConfig(Section):
     type: Literal["expert"] = "expert"
     spacing: PositiveFloat | None = Field(None, description="waypoint spacing [m]; null: the family's")
     turn_in_place_deg: float = Field(60.0, gt=0, le=180, description="turn on the spot above this error")
-    stop_margin: NonNegFloat = Field(0.3, description="stop this far inside the success radius [m]")
+    stop_margin: NonNegFloat | None = Field(
+        None,
+        description="stop this far inside the success radius [m], at most half of it; null: the task's (0.3 m "
+        "for point and object goals)",
+    )
 
 
 class ConstantVelocityPolicyConfig(Section):

@@ -48,14 +48,24 @@ class GoalOracle:
         self.free = free_space(clearance, robot_radius)
         keep = self.free[target_cells[:, 0], target_cells[:, 1]]
         self.target = GeodesicField(grid, self.free, target_cells[keep], target_cost[keep])
-        goal_radius = max(success_radius - stop_margin, 0.5 * success_radius)
-        goal_cells = np.argwhere(self.target.distance <= goal_radius)
-        if len(goal_cells) == 0:  # target unreachable: fall back on the target field itself
-            goal_cells = target_cells[keep]
-        self.goal_radius = goal_radius
+        self._fallback_cells = target_cells[keep]
         # 1 in the open, up to 1 + 4 at the robot's own radius: a soft wall repulsion.
         deficit = np.clip((preferred_clearance - clearance) / max(preferred_clearance - robot_radius, 1e-6), 0, 1)
-        self.expert = GeodesicField(grid, self.free, goal_cells, cell_cost=1.0 + 4.0 * deficit)
+        self._cell_cost = 1.0 + 4.0 * deficit
+        self.stop_margin = -1.0
+        self.aim(stop_margin)
+
+    def aim(self, stop_margin: float) -> None:
+        """Let the expert aim ``stop_margin`` [m] inside the success radius (never deeper than half of it):
+        rebuilds the expert field; success and the metrics' distances do not change."""
+        if stop_margin == self.stop_margin:
+            return
+        self.stop_margin = float(stop_margin)
+        self.goal_radius = max(self.success_radius - stop_margin, 0.5 * self.success_radius)
+        goal_cells = np.argwhere(self.target.distance <= self.goal_radius)
+        if len(goal_cells) == 0:  # target unreachable: fall back on the target field itself
+            goal_cells = self._fallback_cells
+        self.expert = GeodesicField(self.grid, self.free, goal_cells, cell_cost=self._cell_cost)
 
     @property
     def reachable(self) -> bool:

@@ -27,7 +27,7 @@ class VoxelGoalOracle:
         self.grid = grid
         self.goal = np.asarray(goal_xyz, dtype=float).reshape(3)
         self.success_radius = float(success_radius)
-        self.goal_radius = max(success_radius - stop_margin, 0.5 * success_radius)
+        self.aim(stop_margin)
         v = grid.to_voxel(self.goal)
         cells = self._box(v, np.array([1, 1, 1]))
         cost = np.linalg.norm(grid.to_world(cells) - self.goal, axis=1)
@@ -38,6 +38,10 @@ class VoxelGoalOracle:
             cost = np.linalg.norm(grid.to_world(cells) - self.goal, axis=1)
             cells, cost = cells[cost <= success_radius], cost[cost <= success_radius]
         self.field = VoxelField(grid, None, cells, cost)
+
+    def aim(self, stop_margin: float) -> None:
+        """Let the expert aim ``stop_margin`` [m] inside the success radius (never deeper than half of it)."""
+        self.goal_radius = max(self.success_radius - stop_margin, 0.5 * self.success_radius)
 
     def _box(self, v: np.ndarray, half: np.ndarray) -> np.ndarray:
         """Voxels ``(K, 3)`` of the box ``v +- half`` clipped to the grid."""

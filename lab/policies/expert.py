@@ -31,11 +31,16 @@ class ExpertPolicy:
         self.family = family
         self.spacing = cfg.spacing or default_spacing(family)
         self.turn_threshold = math.radians(cfg.turn_in_place_deg)
+        self.stop_margin = cfg.stop_margin
         self.oracle: Oracle | None = None
 
     def reset(self, instruction: str, rig: Rig, oracle: Oracle | None = None) -> None:
         if oracle is None:
             raise PolicyError("the expert policy needs the task's oracle")
+        if self.stop_margin is not None:
+            if not hasattr(oracle, "aim"):
+                raise PolicyError(f"stop_margin: this task's oracle ({type(oracle).__name__}) sets its own stop")
+            oracle.aim(self.stop_margin)  # only the expert reads at_goal / path: success is the task's radius
         self.oracle = oracle
 
     def act(self, observation: Observation) -> Waypoints:

@@ -79,6 +79,14 @@ class SearchOracle:
         self._last_look: tuple[Pose, float] | None = None  # pose and time [s] of the last observe()
         self.turned = 0.0 if look_around else LOOK_AROUND  # [rad] of the look-around turn done so far
         self._last_yaw: float | None = None
+        self.stop_margin: float | None = None  # the expert's, once it set one (:meth:`aim`)
+
+    def aim(self, stop_margin: float) -> None:
+        """Let the expert aim ``stop_margin`` [m] inside the success radius, at the goal and at seen objects."""
+        self.stop_margin = stop_margin
+        self.goal.aim(stop_margin)
+        if self.approach is not None:
+            self.approach.aim(stop_margin)
 
     # -- observation
     def observe(self, pose: Pose) -> None:
@@ -124,7 +132,10 @@ class SearchOracle:
         return any(self._sees(pose, o) for o in self.targets)
 
     def _approach_oracle(self, objects: list[SceneObject]) -> GoalOracle:
-        return object_goal_oracle(self.scene, objects, self.radius, self.success_radius)
+        oracle = object_goal_oracle(self.scene, objects, self.radius, self.success_radius)
+        if self.stop_margin is not None:
+            oracle.aim(self.stop_margin)
+        return oracle
 
     @property
     def target(self):

@@ -70,3 +70,23 @@ def test_oracle_success_region_and_shortest_length():
     assert oracle.at_goal(grid.to_world(np.array([20, 28])))
     path = oracle.path(start)
     assert oracle.at_goal(path[-1])
+
+
+def test_aim_moves_only_the_experts_stop():
+    occ = np.zeros((40, 40), dtype=bool)
+    occ[0, :] = occ[-1, :] = occ[:, 0] = occ[:, -1] = True
+    grid = _grid(occ)
+    clearance = distance_transform_edt(~occ) * grid.resolution
+    oracle = GoalOracle(grid, clearance, 0.2, np.array([[20, 30]]), np.zeros(1), success_radius=1.0)
+    start = grid.to_world(np.array([20, 5]))
+    end = np.linalg.norm(oracle.path(start)[-1] - grid.to_world(np.array([20, 30])))
+    assert 0.55 < end <= 0.7  # the default margin: 0.3 m inside the 1 m radius (one cell into the region)
+    oracle.aim(0.5)
+    assert oracle.goal_radius == pytest.approx(0.5)
+    end = np.linalg.norm(oracle.path(start)[-1] - grid.to_world(np.array([20, 30])))
+    assert 0.35 < end <= 0.5
+    probe = grid.to_world(np.array([20, 24]))  # 0.6 m from the goal: inside success, no longer the stop
+    assert oracle.in_goal(probe) and not oracle.at_goal(probe)
+    assert oracle.distance(start) == pytest.approx(2.5, abs=1e-6)
+    oracle.aim(0.9)  # never deeper than half the radius
+    assert oracle.goal_radius == pytest.approx(0.5)

@@ -46,3 +46,33 @@ def test_expert_needs_an_oracle():
     pol = policies.make(ExpertPolicyConfig(), Family.INDOOR, 0)
     with pytest.raises(PolicyError):
         pol.reset("go", RIG, oracle=None)
+
+
+def test_expert_stop_margin_aims_the_oracle_and_none_keeps_the_tasks():
+    from scipy.ndimage import distance_transform_edt
+
+    from lab.config.schema import ExpertPolicyConfig
+    from lab.planning import GoalOracle
+    from lab.policies.base import PolicyError
+    from lab.types import OccupancyGrid
+
+    occ = np.zeros((40, 40), dtype=bool)
+    grid = OccupancyGrid(occ, (0.0, 0.0), 0.1)
+    clearance = distance_transform_edt(~occ) * 0.1
+
+    def oracle():
+        return GoalOracle(grid, clearance, 0.2, np.array([[20, 30]]), np.zeros(1), success_radius=1.0)
+
+    task_default = oracle()
+    policies.make(ExpertPolicyConfig(), Family.INDOOR, 0).reset("go", RIG, oracle=task_default)
+    assert task_default.goal_radius == pytest.approx(0.7)
+    deeper = oracle()
+    policies.make(ExpertPolicyConfig(stop_margin=0.45), Family.INDOOR, 0).reset("go", RIG, oracle=deeper)
+    assert deeper.goal_radius == pytest.approx(0.55)
+
+    class NoAim:
+        def distance(self, xy):
+            return 0.0
+
+    with pytest.raises(PolicyError, match="stop_margin"):
+        policies.make(ExpertPolicyConfig(stop_margin=0.45), Family.INDOOR, 0).reset("go", RIG, oracle=NoAim())

@@ -141,3 +141,18 @@ def test_object_goal_camera_expert_reaches_the_object():
     rec = run_episode(cfg, 0)
     assert rec.outcome == Outcome.SUCCESS, rec.reason
     assert 0.3 < rec.metrics["spl"] <= 1.0
+
+
+def test_object_goal_camera_expert_stop_margin_reaches_seen_objects(scene):
+    from lab.config.schema import ExpertPolicyConfig
+    from lab.policies.expert import ExpertPolicy
+
+    task = _unseen_start(scene, ObjectGoalTaskConfig(expert_view="cameras", min_distance=2.0))
+    ExpertPolicy(ExpertPolicyConfig(stop_margin=0.45), Family.INDOOR, 0).reset(task.instruction, None, task.oracle())
+    assert task.search.goal.goal_radius == pytest.approx(0.55)
+    # An object seen after the expert's reset gets an approach oracle with the expert's margin too.
+    near = min(task.targets, key=lambda o: float(o.footprint_distance(task.start.xy)))
+    task.search.seen = [near]
+    task.search.approach = task.search._approach_oracle([near])
+    assert task.search.approach.goal_radius == pytest.approx(0.55)
+    assert task.distance_to_goal(task.start.xy) >= 2.0  # success still measures the 1 m radius
