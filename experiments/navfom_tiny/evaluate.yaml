@@ -1,5 +1,5 @@
 # Closed-loop evaluation of navfom-tiny on held-out scenes: seed 7 here, training sources use seeds
-# 1000-1006, 2000-2002, 2100-2102 and 2200-2202 (collect.yaml, collect_dagger*.yaml), and the run checks that
+# 1000-1006, 2000-2002, 2100-2102, 2200-2202 and 2300-2302 (collect.yaml, collect_dagger*.yaml), and the run checks that
 # no evaluated scene seed occurs in the training data. The studio tasks are the ones navfom-tiny is trained
 # on; the 3-room flat is harder.
 # Every task runs as a sweep over policy x rig (local process pool; --ray for Ray).
@@ -10,7 +10,7 @@ seed: 7
 episodes: 10
 quick_episodes: 2
 out: runs/eval
-data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3]
+data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3, data/navfom_tiny_dagger4]
 policies:
   navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}
   expert: {type: expert}

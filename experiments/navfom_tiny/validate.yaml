@@ -1,4 +1,4 @@
-# Validation of a navfom-tiny training run in closed loop, on seed 11 (neither training's 1000+/2000+/2100+/2200+ nor the
+# Validation of a navfom-tiny training run in closed loop, on seed 11 (neither training's 1000+/2000+/2100+/2200+/2300+ nor the
 # held-out test seed 7 of evaluate.yaml): what stop thresholds and checkpoints are chosen on.
 #   navlab evaluate experiments/navfom_tiny/validate.yaml
 name: navfom_tiny_val
@@ -6,7 +6,7 @@ seed: 11
 episodes: 30
 quick_episodes: 2
 out: runs/val
-data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3]
+data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3, data/navfom_tiny_dagger4]
 policies:
   stage1: {type: navfom, checkpoint: runs/train/navfom_tiny/model, threads: 1}
   stage1b: {type: navfom, checkpoint: runs/train/navfom_tiny_dagger/model, threads: 1}

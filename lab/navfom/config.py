@@ -98,7 +98,8 @@ class NavFoMConfig(BaseModel):
 
     @classmethod
     def preset(cls, name: Literal["tiny", "paper"], **overrides: Any) -> NavFoMConfig:
-        """A named configuration; ``overrides`` replace top-level fields (e.g. ``llm_path=...``).
+        """A named configuration; ``overrides`` replace top-level fields (e.g. ``llm_path=...``); a dict given
+        for a dict field (``llm={"num_hidden_layers": 4}``) updates the preset's dict key by key.
 
         ``tiny``: random-init, CPU-fast shapes for tests and the lab's smoke runs. ``paper``: DINOv2-L/14,
         SigLIP-so400m/14 @ 384 and Qwen2-7B shapes; real use points the ``*_path`` fields at local weights.
@@ -109,7 +110,11 @@ class NavFoMConfig(BaseModel):
             base = _paper()
         else:
             raise ValueError(f"preset: unknown name {name!r}, expected 'tiny' or 'paper'")
-        base.update(overrides)
+        for key, value in overrides.items():
+            if isinstance(value, dict) and isinstance(base.get(key), dict):
+                base[key] = {**base[key], **value}
+            else:
+                base[key] = value
         return cls(**base)
 
 

@@ -210,6 +210,8 @@ def test_presets_validate() -> None:
     assert with_paths.llm_path == "/models/qwen2-7b"
     tiny = NavFoMConfig.preset("tiny")
     assert tiny.llm["vocab_size"] == len(NavFoM.from_preset("tiny").tokenizer)
+    deeper = NavFoMConfig.preset("tiny", llm={"num_hidden_layers": 4})  # a dict override merges key by key
+    assert deeper.llm == {**tiny.llm, "num_hidden_layers": 4}
     with pytest.raises(ValueError, match="extra"):
         NavFoMConfig.preset("tiny", bogus=1)
     with pytest.raises(ValueError, match="grids"):
