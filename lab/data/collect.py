@@ -86,6 +86,20 @@ def _learner(cfg: CollectConfig, family, seed: int):
     return policies.make(pcfg, family, seed)
 
 
+def _labelers(cfg: CollectConfig, scene, task, policy, robot, rng: np.random.Generator) -> list:
+    """Counterfactual labellers of one episode: camera-view object-goal episodes with the expert only."""
+    from lab.policies.expert import ExpertPolicy
+
+    n = cfg.counterfactual.instructions
+    search = getattr(task, "search", None)
+    if n <= 0 or search is None or not isinstance(policy, ExpertPolicy) or not hasattr(task, "label"):
+        return []
+    from lab.data.counterfactual import CounterfactualLabeler, other_labels
+
+    labels = other_labels(scene, task.label, n, rng)
+    return [CounterfactualLabeler(scene, search, policy, label, task.start, robot.rig) for label in labels]
+
+
 def rollout(job: EpisodeJob) -> EpisodeData:
     """Run one recorded episode and encode its rows (runs in a worker process)."""
     from lab.data.recorder import RecordingPolicy
@@ -96,8 +110,9 @@ def rollout(job: EpisodeJob) -> EpisodeData:
 
     def wrap(policy, *, scene, task, robot):
         learner = _learner(job.collect, robot.family, record_seed(job))
+        labelers = _labelers(job.collect, scene, task, policy, robot, rng)
         holder["rec"] = RecordingPolicy(
-            policy, scene, job.collect.noise, job.collect.qa, rng, learner, job.collect.learner.probability
+            policy, scene, job.collect.noise, job.collect.qa, rng, learner, job.collect.learner.probability, labelers
         )
         return holder["rec"]
 
@@ -105,27 +120,37 @@ def rollout(job: EpisodeJob) -> EpisodeData:
     rec = holder["rec"].recording if "rec" in holder else None
     steps, qa = [], []
     fmt, quality = job.collect.image_format, job.collect.jpeg_quality
+    # The episode itself, then each counterfactual copy: the same frames, another instruction and its labels.
+    versions = [(job.key, rec.instruction if rec else "", None)]
+    versions += [
+        (f"{job.key}~{k + 1}", lab.instruction, lab.plans) for k, lab in enumerate(rec.labelers if rec else [])
+    ]
     for s in rec.steps if rec else []:
         cams = np.asarray(s.cameras, dtype=np.float32).reshape(-1, 4)
-        steps.append(
-            {
-                "episode": job.key,
-                "source": job.source,
-                "seed": record.seed,
-                "step": s.step,
-                "t": s.t,
-                "instruction": rec.instruction,
-                "family": s.family,
-                "valid": list(s.valid),
-                "pose": s.pose.tolist(),
-                "waypoints": s.waypoints.astype(np.float32).ravel().tolist(),
-                "cam_phi": cams[:, 0].tolist(),
-                "cam_height": cams[:, 1].tolist(),
-                "cam_pitch": cams[:, 2].tolist(),
-                "cam_hfov": cams[:, 3].tolist(),
-                "images": [encode_image(img, fmt, quality) for img in s.images],
-            }
-        )
+        images = [encode_image(img, fmt, quality) for img in s.images]
+        for key, instruction, plans in versions:
+            plan = plans[s.step] if plans is not None else None
+            steps.append(
+                {
+                    "episode": key,
+                    "source": job.source,
+                    "seed": record.seed,
+                    "step": s.step,
+                    "t": s.t,
+                    "instruction": instruction,
+                    "family": s.family,
+                    "valid": list(plan.valid) if plan is not None else list(s.valid),
+                    "pose": s.pose.tolist(),
+                    "waypoints": np.asarray(plan.points if plan is not None else s.waypoints, np.float32)
+                    .ravel()
+                    .tolist(),
+                    "cam_phi": cams[:, 0].tolist(),
+                    "cam_height": cams[:, 1].tolist(),
+                    "cam_pitch": cams[:, 2].tolist(),
+                    "cam_hfov": cams[:, 3].tolist(),
+                    "images": images,
+                }
+            )
     for p in rec.qa if rec else []:
         qa.append(
             {

@@ -84,6 +84,18 @@ class LearnerConfig(_Section):
     stop_distance: float = Field(0.15, ge=0)
 
 
+class CounterfactualConfig(_Section):
+    """Instruction relabelling of camera-view object-goal episodes (``lab.data.counterfactual``).
+
+    Attributes:
+        instructions: per such episode, this many extra copies of it (keys ``name/index~k``) under the
+            instruction of another object of the scene, every step labelled by the camera-view expert
+            searching for that object along the same frames; 0: none. Other episodes get no copies.
+    """
+
+    instructions: int = Field(0, ge=0, le=8)
+
+
 class QAConfig(_Section):
     """QA pairs generated from scene metadata per episode (``lab.data.qa``)."""
 
@@ -126,6 +138,7 @@ class CollectConfig(_Section):
         noise: plan-noise injection.
         learner: DAgger's learner policy.
         qa: QA pairs per episode.
+        counterfactual: relabelled copies of object-goal episodes under other objects' instructions.
         image_format: frame encoding in the shards (``jpeg`` ~4x smaller, ``png`` lossless).
         jpeg_quality: JPEG quality (1-100).
         shard_episodes: episodes per shard file; a killed collection loses at most the shard being filled.
@@ -140,6 +153,7 @@ class CollectConfig(_Section):
     noise: PlanNoise = Field(default_factory=PlanNoise)
     learner: LearnerConfig = Field(default_factory=LearnerConfig)
     qa: QAConfig = Field(default_factory=QAConfig)
+    counterfactual: CounterfactualConfig = Field(default_factory=CounterfactualConfig)
     image_format: Literal["jpeg", "png"] = "jpeg"
     jpeg_quality: int = Field(90, ge=1, le=100)
     shard_episodes: int = Field(8, ge=1, le=10000)

@@ -39,6 +39,7 @@ class Recording:
     steps: list[RecordedStep] = field(default_factory=list)
     qa: list[Any] = field(default_factory=list)  # lab.data.qa.QAPair
     instruction: str = ""
+    labelers: list[Any] = field(default_factory=list)  # lab.data.counterfactual.CounterfactualLabeler
 
 
 def perturb_plan(points: np.ndarray, yaw: float, lateral: float) -> np.ndarray:
@@ -65,6 +66,8 @@ class RecordingPolicy:
         rng: draws of noise and QA.
         learner: DAgger's learner (a policy), or None.
         learner_probability: chance a step executes the learner's plan (the sample keeps the expert's).
+        labelers: :class:`lab.data.counterfactual.CounterfactualLabeler` s that label every step for another
+            object's instruction (their plans are kept, never executed).
     """
 
     def __init__(
@@ -76,8 +79,10 @@ class RecordingPolicy:
         rng: np.random.Generator,
         learner: Any = None,
         learner_probability: float = 0.0,
+        labelers: list[Any] | None = None,
     ) -> None:
         self.inner = inner
+        self.labelers = list(labelers or [])
         self.learner = learner
         self.learner_probability = learner_probability
         self.scene = scene
@@ -85,6 +90,7 @@ class RecordingPolicy:
         self.qa_cfg = qa
         self.rng = rng
         self.recording = Recording()
+        self.recording.labelers = self.labelers
         self._rig = None
 
     def __getattr__(self, name: str) -> Any:  # e.g. ``concurrent``: behave as the wrapped policy does
@@ -112,6 +118,8 @@ class RecordingPolicy:
                 cameras=[(c.phi, c.height, c.pitch, c.hfov) for c in observation.rig.cameras],
             )
         )
+        for labeler in self.labelers:
+            labeler.label(observation)
         self._ask(observation, step)
         if self.learner is not None:
             # the learner sees every step (its history must be the real one) but only drives some of them

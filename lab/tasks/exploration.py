@@ -77,6 +77,7 @@ class SearchOracle:
         self.given_up = np.zeros(self.grid.shape, dtype=bool)
         self._target: tuple[int, int] | None = None
         self._last_look: tuple[Pose, float] | None = None  # pose and time [s] of the last observe()
+        self.look_around = look_around
         self.turned = 0.0 if look_around else LOOK_AROUND  # [rad] of the look-around turn done so far
         self._last_yaw: float | None = None
         self.stop_margin: float | None = None  # the expert's, once it set one (:meth:`aim`)

@@ -42,9 +42,11 @@ class QASpec:
 
 
 def held_out(key: str, fraction: float) -> bool:
-    """Whether episode ``key`` belongs to the validation split (a stable hash, not an RNG draw)."""
+    """Whether episode ``key`` belongs to the validation split (a stable hash, not an RNG draw); a
+    counterfactual copy (``name/index~k``) goes with its episode."""
     if fraction <= 0:
         return False
+    key = key.split("~", 1)[0]
     h = int.from_bytes(hashlib.sha256(key.encode()).digest()[:8], "big")
     return h / 2**64 < fraction
 

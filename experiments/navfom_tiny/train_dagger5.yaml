@@ -1,0 +1,34 @@
+# Training navfom-tiny, stage 1f (after collect_dagger5.yaml): stage 1c's model (train_dagger2.yaml) trained on,
+# front camera only with a short history, on the demonstrations, all five DAgger rounds and round 5's
+# counterfactual copies (the same frames under other objects' instructions).
+#   navlab collect experiments/navfom_tiny/collect_dagger5.yaml
+#   navlab train experiments/navfom_tiny/train_dagger5.yaml
+name: navfom_tiny_dagger5
+data:
+  - data/navfom_tiny
+  - data/navfom_tiny_dagger
+  - data/navfom_tiny_dagger2
+  - data/navfom_tiny_dagger3
+  - data/navfom_tiny_dagger4
+  - data/navfom_tiny_dagger5
+out: runs/train/navfom_tiny_dagger5
+model:
+  checkpoint: runs/train/navfom_tiny_dagger2/model
+seed: 8
+steps: 1500
+batch_size: 64
+micro_batches: 4
+qa_fraction: 0.125
+lr: 0.0005
+min_lr_ratio: 0.1
+warmup_steps: 20
+weight_decay: 0.01
+grad_clip: 1.0
+budget: 160
+max_cameras: 1
+feature_cache: auto
+val_fraction: 0.03
+log_every: 10
+val_every: 300
+ckpt_every: 300
+threads: 2
