@@ -1,5 +1,5 @@
 # Closed-loop evaluation of navfom-tiny on held-out scenes: seed 7 here, training sources use seeds
-# 1000-1006, 2000-2002, 2100-2102, 2200-2202 and 2300-2302 (collect.yaml, collect_dagger*.yaml), and the run checks that
+# 1000-1006, 2000-2002, 2100-2102, 2200-2202, 2300-2302, 2400-2402 and 2500-2502 (collect.yaml, collect_dagger*.yaml), and the run checks that
 # no evaluated scene seed occurs in the training data. The studio tasks are the ones navfom-tiny is trained
 # on; the 3-room flat is harder.
 # Every task runs as a sweep over policy x rig (local process pool; --ray for Ray).
@@ -10,7 +10,7 @@ seed: 7
 episodes: 10
 quick_episodes: 2
 out: runs/eval
-data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3, data/navfom_tiny_dagger4]
+data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3, data/navfom_tiny_dagger4, data/navfom_tiny_dagger5, data/navfom_tiny_dagger6]
 policies:
   navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}
   expert: {type: expert}
@@ -25,7 +25,8 @@ rigs:
     - {azimuth_deg: 180, height: 1.0, pitch_deg: -10, hfov_deg: 90}
     - {azimuth_deg: 270, height: 1.0, pitch_deg: -10, hfov_deg: 90}
 tasks:
-  - {name: wheeled_objectnav, experiment: studio_wheeled_objectnav.yaml, episodes: 20}
+  # the issue's check; 50 episodes (20 before) for a tighter interval, the first 20 are the same scenes
+  - {name: wheeled_objectnav, experiment: studio_wheeled_objectnav.yaml, episodes: 50}
   - {name: wheeled_pointnav, experiment: studio_wheeled_pointnav.yaml}
   - {name: quadruped_objectnav, experiment: studio_quadruped_objectnav.yaml}
   - {name: quadruped_pointnav, experiment: studio_quadruped_pointnav.yaml}

@@ -10,7 +10,10 @@
 #   navlab collect experiments/navfom_tiny/collect_dagger.yaml  ->  navlab train .../train_dagger.yaml
 #   navlab collect experiments/navfom_tiny/collect_dagger2.yaml ->  navlab train .../train_dagger2.yaml
 #   navlab collect experiments/navfom_tiny/collect_dagger3.yaml ->  navlab train .../train_dagger3.yaml
-#   cp runs/train/navfom_tiny_dagger2/model/* lab/navfom/checkpoints/navfom-tiny/   (1c: best on validate.yaml)
+#   navlab collect experiments/navfom_tiny/collect_dagger4.yaml ->  navlab train .../train_dagger4.yaml
+#   navlab collect experiments/navfom_tiny/collect_dagger5.yaml ->  navlab train .../train_dagger5.yaml
+#   navlab collect experiments/navfom_tiny/collect_dagger6.yaml ->  navlab train .../train_dagger6.yaml
+#   cp runs/train/navfom_tiny_dagger6/model/* lab/navfom/checkpoints/navfom-tiny/   (1g: best on validate.yaml)
 name: navfom_tiny
 data: [data/navfom_tiny]
 out: runs/train/navfom_tiny

@@ -1,6 +1,8 @@
 # Training navfom-tiny, stage 1e (after collect_dagger4.yaml): stage 1c's model (train_dagger2.yaml) fine-tuned on
 # DAgger round 4 alone, whose expert stops 0.5 m inside the success radius: the stop moves deeper without the
-# earlier rounds' 0.3 m stops pulling it back. Front camera only, short history.
+# earlier rounds' 0.3 m stops pulling it back. Front camera only, short history. Its stops moved deeper (0.62 m
+# from the object on average on validation, 1c's 0.74 m), its SR did not (27 % against 30 % on 60 episodes):
+# not in the shipped line, which goes on from 1c with train_dagger5.yaml.
 #   navlab collect experiments/navfom_tiny/collect_dagger4.yaml
 #   navlab train experiments/navfom_tiny/train_dagger4.yaml
 name: navfom_tiny_dagger4

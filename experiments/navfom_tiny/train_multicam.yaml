@@ -1,13 +1,14 @@
-# Training navfom-tiny, optional stage 2: from the shipped stage-1c model (train_dagger2.yaml), on the
+# Training navfom-tiny, optional stage 2: from the shipped stage-1g model (train_dagger6.yaml), on the
 # demonstrations plus the DAgger rounds, 1-4 cameras per episode (the front one and a random subset of the
 # others) with a longer history (budget 400). Not part of the shipped checkpoint's recipe: navfom-tiny is
-# train_dagger2.yaml's model (README, "Data, training and the shipped checkpoint").
+# train_dagger6.yaml's model (README, "Data, training and the shipped checkpoint").
 #   navlab train experiments/navfom_tiny/train_multicam.yaml
 name: navfom_tiny_multicam
-data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3]
+data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3, data/navfom_tiny_dagger4,
+  data/navfom_tiny_dagger5, data/navfom_tiny_dagger6]
 out: runs/train/navfom_tiny_multicam
 model:
-  checkpoint: runs/train/navfom_tiny_dagger2/model
+  checkpoint: runs/train/navfom_tiny_dagger6/model
 seed: 1
 steps: 800
 batch_size: 32

@@ -1,8 +1,9 @@
 """Checkpoints shipped with the lab (pure python: the config schema resolves names without torch).
 
 ``navfom-tiny`` is the tiny NavFoM trained on CPU from lab demonstrations (``experiments/navfom_tiny``:
-``collect.yaml`` -> ``train.yaml``, then two DAgger rounds ``collect_dagger[2].yaml`` -> ``train_dagger[2].yaml``);
-its files live in ``lab/navfom/checkpoints/navfom-tiny``.
+``collect.yaml`` -> ``train.yaml``, then DAgger rounds ``collect_daggerN.yaml`` -> ``train_daggerN.yaml``:
+the shipped stage 1g is round 6's, ``train_dagger6.yaml``); its files live in
+``lab/navfom/checkpoints/navfom-tiny``.
 """
 
 from __future__ import annotations
