@@ -2,6 +2,7 @@
 # (train_dagger6.yaml) drives half of the steps; the expert stops 0.5 m inside the 1 m success radius, as in
 # round 6. Front camera only; seeds 2600+
 # (training), disjoint from the validation seed 11 and the held-out seed 7.
+# Not run yet: the next round after the shipped stage 1g (its measured figures are 1g's, in the README).
 #   navlab collect experiments/navfom_tiny/collect_dagger7.yaml      (after train_dagger6.yaml, ~7 min)
 name: navfom_tiny_dagger7
 out: data/navfom_tiny_dagger7

@@ -1,15 +1,18 @@
 # Closed-loop evaluation of navfom-tiny on held-out scenes: seed 7 here, training sources use seeds
-# 1000-1006, 2000-2002, 2100-2102, 2200-2202, 2300-2302, 2400-2402 and 2500-2502 (collect.yaml, collect_dagger*.yaml), and the run checks that
-# no evaluated scene seed occurs in the training data. The studio tasks are the ones navfom-tiny is trained
-# on; the 3-room flat is harder.
+# 1000-1006, 2000-2002, 2100-2102, 2200-2202, 2300-2302, 2400-2402 and 2500-2502 (collect.yaml,
+# collect_dagger*.yaml), and the run checks that no evaluated scene seed occurs in the training data: from the
+# collection files (works on a fresh clone) and from the datasets where they have been collected. The studio
+# tasks are the ones navfom-tiny is trained on; the 3-room flat is harder.
 # Every task runs as a sweep over policy x rig (local process pool; --ray for Ray).
-#   navlab evaluate experiments/navfom_tiny/evaluate.yaml           (~16 min on 2 cores)
+#   navlab evaluate experiments/navfom_tiny/evaluate.yaml           (~35 min on 2 cores)
 #   navlab evaluate experiments/navfom_tiny/evaluate.yaml --quick   (2 episodes per cell)
 name: navfom_tiny
 seed: 7
 episodes: 10
 quick_episodes: 2
 out: runs/eval
+collections: [collect.yaml, collect_dagger.yaml, collect_dagger2.yaml, collect_dagger3.yaml, collect_dagger4.yaml,
+  collect_dagger5.yaml, collect_dagger6.yaml]
 data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3, data/navfom_tiny_dagger4, data/navfom_tiny_dagger5, data/navfom_tiny_dagger6]
 policies:
   navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}

@@ -1,6 +1,7 @@
 # Training navfom-tiny, stage 1h (after collect_dagger7.yaml): stage 1g's model (train_dagger6.yaml) trained on,
 # front camera only with a short history, on the demonstrations, all seven DAgger rounds and rounds 5-7's
 # counterfactual copies (the same frames under other objects' instructions).
+# Not run yet: the next round after the shipped stage 1g (its measured figures are 1g's, in the README).
 #   navlab collect experiments/navfom_tiny/collect_dagger7.yaml
 #   navlab train experiments/navfom_tiny/train_dagger7.yaml
 name: navfom_tiny_dagger7

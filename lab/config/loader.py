@@ -187,10 +187,35 @@ def config_hash(cfg: ExperimentConfig) -> str:
     """A short stable hash of the resolved config, keying its results.
 
     Output settings and the episode count are left out: neither changes what episode ``i`` does, so asking
-    for more episodes of the same experiment resumes it instead of starting over.
+    for more episodes of the same experiment resumes it instead of starting over. Every ``checkpoint`` the
+    config names adds its content fingerprint: new weights under the same name are a new experiment.
     """
     data = cfg.model_dump(mode="json", exclude={"output", "episodes"})
+    weights = _checkpoint_fingerprints(data)
+    if weights:
+        data["_weights"] = weights
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def _checkpoint_fingerprints(node: Any, where: str = "") -> dict[str, str]:
+    """``{field path: fingerprint}`` of every ``checkpoint`` string in a dumped config (policy, learner, the
+    remote policy's local section)."""
+    from lab.navfom.shipped import checkpoint_fingerprint
+
+    out: dict[str, str] = {}
+    if isinstance(node, dict):
+        for key, value in node.items():
+            path = f"{where}.{key}" if where else str(key)
+            if key == "checkpoint" and isinstance(value, str):
+                fp = checkpoint_fingerprint(value)
+                if fp is not None:
+                    out[path] = fp
+            else:
+                out.update(_checkpoint_fingerprints(value, path))
+    elif isinstance(node, list):
+        for i, value in enumerate(node):
+            out.update(_checkpoint_fingerprints(value, f"{where}[{i}]"))
+    return out
 
 
 def dump_resolved(cfg: ExperimentConfig) -> str:

@@ -8,6 +8,8 @@ the shipped stage 1g is round 6's, ``train_dagger6.yaml``); its files live in
 
 from __future__ import annotations
 
+import hashlib
+from functools import lru_cache
 from pathlib import Path
 
 CHECKPOINTS = Path(__file__).resolve().parent / "checkpoints"
@@ -19,3 +21,29 @@ def resolve_checkpoint(value: str | None) -> str | None:
     if value in SHIPPED:
         return str(CHECKPOINTS / value)
     return value
+
+
+def checkpoint_fingerprint(value: str) -> str | None:
+    """A short content hash of a checkpoint's files (a name or a directory), or None where there is none.
+
+    Results are keyed by it next to the config, so a run or sweep resumed after the weights changed (a
+    retrained ``navfom-tiny``, a checkpoint directory overwritten in place) starts over instead of mixing
+    episodes of two models. It hashes contents, not paths or times: a copy hashes the same.
+    """
+    path = resolve_checkpoint(value)
+    if path is None or not Path(path).is_dir():
+        return None
+    files = sorted(p for p in Path(path).iterdir() if p.is_file())
+    return _fingerprint(tuple((str(p), p.stat().st_size, p.stat().st_mtime_ns) for p in files))
+
+
+@lru_cache(maxsize=64)
+def _fingerprint(files: tuple[tuple[str, int, int], ...]) -> str:
+    # keyed by (path, size, mtime): config_hash runs once per results row, and a checkpoint can be GBs
+    h = hashlib.sha256()
+    for name, _, _ in files:
+        h.update(Path(name).name.encode())
+        with open(name, "rb") as f:
+            for chunk in iter(lambda: f.read(1 << 20), b""):
+                h.update(chunk)
+    return h.hexdigest()[:16]

@@ -3,8 +3,11 @@
 An evaluation file names task experiments (body + task + scene), policies and camera rigs; every experiment
 runs as one sweep over ``policy x rig`` (:func:`lab.sweep.execute.run_sweep`, so it resumes and runs on the
 local pool or Ray), with the evaluation's own seed, so the scenes differ from the training data's. With
-``data:`` given, the evaluation checks that no evaluated scene seed occurs in the training datasets and says
-so. The result is a table of SR and SPL per (experiment, policy, rig), in markdown, CSV and JSON.
+``collections:`` (collection files) or ``data:`` (datasets) given, the evaluation checks that no evaluated
+scene seed occurs in the training data and says so. Collection files suffice on a fresh clone: a source's
+episode seeds are a function of its seed and episode index, so they are the dataset's seeds without the
+data; datasets that are absent are named as not checked. The result is a table of SR and SPL per
+(experiment, policy, rig), in markdown, CSV and JSON.
 """
 
 from __future__ import annotations
@@ -41,6 +44,8 @@ class EvalConfig(_Section):
         quick_episodes: episodes per cell with ``--quick``.
         out: root of the run directories.
         data: training datasets whose scene seeds must not appear in the evaluation.
+        collections: collection files (relative to the evaluation file) whose sources' episode seeds must
+            not appear in the evaluation; unlike ``data`` they need no collected data.
         policies: name -> policy section; a section of the experiment's own policy type is merged into the
             experiment's section (keeps e.g. the UAV expert's waypoint spacing).
         rigs: name -> camera sections (``robot.cameras``).
@@ -53,6 +58,7 @@ class EvalConfig(_Section):
     quick_episodes: int = Field(2, ge=1)
     out: str = "runs/eval"
     data: list[str] = Field(default_factory=list)
+    collections: list[str] = Field(default_factory=list)
     policies: dict[str, dict[str, Any]] = Field(..., min_length=1)
     rigs: dict[str, list[dict[str, Any]]] = Field(..., min_length=1)
     tasks: list[EvalTask] = Field(..., min_length=1)
@@ -93,6 +99,45 @@ def training_seeds(roots: list[Path]) -> set[int]:
     return seeds
 
 
+def collection_seeds(paths: list[Path]) -> set[int]:
+    """Every episode (= scene) seed the collection files record, derived as the collector derives them."""
+    from lab.data.config import load_collect_config
+    from lab.runner.episode import episode_seed
+
+    seeds: set[int] = set()
+    for path in paths:
+        cfg, _ = load_collect_config(str(path))
+        for src in cfg.sources:
+            seeds |= {episode_seed(src.seed, i) for i in range(src.episodes)}
+    return seeds
+
+
+def held_out_check(cfg: EvalConfig, base: Path, eval_seeds: set[int], collected: set[int]) -> str:
+    """One line: how many evaluated scene seeds occur in the training data.
+
+    Args:
+        collected: :func:`collection_seeds` of the evaluation's collection files (read before the run, so
+            a bad file fails it at once).
+    """
+    seeds = set(collected)
+    roots = [_resolve(base, d) for d in cfg.data]
+    present = [r for r in roots if (r / "dataset.json").is_file()]
+    seeds |= training_seeds(present)
+    checked = []
+    if cfg.collections:
+        checked.append(f"{len(cfg.collections)} collection files")
+    if present:
+        checked.append(f"{len(present)} datasets")
+    line = (
+        f"held-out check: {len(eval_seeds & seeds)} of {len(eval_seeds)} evaluation scene seeds occur in the "
+        f"training data ({' and '.join(checked) or 'nothing'} checked)"
+    )
+    absent = [str(r) for r in roots if r not in present]
+    if absent:
+        line += f"; datasets absent, not checked: {', '.join(absent)}"
+    return line
+
+
 def _mean_ci(values: list[float]) -> tuple[float, float]:
     """Mean and the half-width of a normal-approximation 95 % interval (0 for fewer than 2 values)."""
     if not values:
@@ -123,6 +168,7 @@ def evaluate(
     out = Path(cfg.out) / (cfg.name + ("-quick" if quick else ""))
     out.mkdir(parents=True, exist_ok=True)
     names = [(p, r) for p in cfg.policies for r in cfg.rigs]
+    collected = collection_seeds([_resolve(base, c) for c in cfg.collections])
     table: list[dict[str, Any]] = []
     eval_seeds: set[int] = set()
     for task in cfg.tasks:
@@ -154,9 +200,8 @@ def evaluate(
                 }
             )
     held = ""
-    if cfg.data:
-        overlap = eval_seeds & training_seeds([_resolve(base, d) for d in cfg.data])
-        held = f"held-out check: {len(overlap)} of {len(eval_seeds)} evaluation scene seeds occur in the training data"
+    if cfg.data or cfg.collections:
+        held = held_out_check(cfg, base, eval_seeds, collected)
         console.print(held)
     _write(out, cfg, table, held, quick)
     console.print(f"evaluation table: {out / 'table.md'}")

@@ -91,6 +91,30 @@ def test_resolved_config_round_trips_and_hash_is_stable(tmp_path):
     assert yaml.safe_load(again.read_text())["robot"]["type"] == "wheeled"
 
 
+def test_hash_changes_with_the_checkpoints_weights_not_its_location(tmp_path):
+    import os
+    import shutil
+
+    from lab.navfom.shipped import checkpoint_fingerprint
+
+    ckpt = tmp_path / "ckpt"
+    ckpt.mkdir()
+    (ckpt / "navfom_config.json").write_text("{}")
+    (ckpt / "model.safetensors").write_bytes(b"weights-a" * 1000)
+    path = tmp_path / "e.yaml"
+    path.write_text(f"name: e\npolicy: {{type: navfom, checkpoint: {ckpt}}}\n")
+    before = config_hash(load_experiment(path))
+    assert config_hash(load_experiment(path)) == before
+    shutil.copytree(ckpt, tmp_path / "copy")
+    assert checkpoint_fingerprint(str(tmp_path / "copy")) == checkpoint_fingerprint(str(ckpt))
+    # retrained in place, same size: a new experiment, so a resumed run does not mix two models
+    (ckpt / "model.safetensors").write_bytes(b"weights-b" * 1000)
+    os.utime(ckpt / "model.safetensors", ns=(1, 1))
+    assert checkpoint_fingerprint(str(ckpt)) != checkpoint_fingerprint(str(tmp_path / "copy"))
+    assert config_hash(load_experiment(path)) != before
+    assert checkpoint_fingerprint("navfom-tiny") is not None and checkpoint_fingerprint(str(tmp_path / "no")) is None
+
+
 def test_every_shipped_experiment_validates():
     studies = ROOT / "experiments" / "studies"  # study files, not experiments: tests/lab/studies validates them
     files = sorted(f for f in (ROOT / "experiments").rglob("*.yaml") if studies not in f.parents)

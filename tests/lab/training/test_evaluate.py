@@ -9,7 +9,14 @@ import pytest
 import yaml
 
 from lab.testing.datasets import TINY_EXPERIMENT, collect_tiny
-from lab.training.evaluate import EvalConfig, evaluate, task_cells, training_seeds
+from lab.training.evaluate import (
+    EvalConfig,
+    collection_seeds,
+    evaluate,
+    held_out_check,
+    task_cells,
+    training_seeds,
+)
 
 
 @pytest.fixture(scope="module")
@@ -63,3 +70,21 @@ def test_one_episode_per_cell_gives_the_table_and_a_held_out_check(setup):
     md = (out / "table.md").read_text()
     assert "| flat | navfom |" in md and "SR 2 cams" in md
     assert len(training_seeds([data])) == 2
+
+
+def test_collection_files_give_the_datasets_seeds_without_the_data(setup):
+    tmp, _, data = setup
+    assert collection_seeds([tmp / "train" / "collect.yaml"]) == training_seeds([data])
+
+
+def test_held_out_check_counts_overlap_and_names_absent_datasets(setup):
+    tmp, cfg, data = setup
+    seeds = training_seeds([data])
+    check = cfg.model_copy(update={"data": [str(data), str(tmp / "gone")], "collections": []})
+    line = held_out_check(check, tmp, {*seeds, 5}, set())
+    assert line.startswith("held-out check: 2 of 3 evaluation scene seeds occur")
+    assert "(1 datasets checked)" in line and f"not checked: {tmp / 'gone'}" in line
+    only_files = cfg.model_copy(update={"data": [], "collections": ["train/collect.yaml"]})
+    collected = collection_seeds([tmp / "train" / "collect.yaml"])
+    assert held_out_check(only_files, tmp, {5}, collected).startswith("held-out check: 0 of 1 ")
+    assert "(1 collection files checked)" in held_out_check(only_files, tmp, {5}, collected)
