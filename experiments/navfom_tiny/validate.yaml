@@ -1,11 +1,14 @@
-# Validation of a navfom-tiny training run in closed loop, on seed 11 (neither training's 1000+/2000+/2100+/2200+/2300+/2400+/2500+ nor the
-# held-out test seed 7 of evaluate.yaml): what stop thresholds and checkpoints are chosen on.
+# Validation of a navfom-tiny training run in closed loop, on seed 11 (neither training's 1000+/2000+/2100+/
+# 2200+/2300+/2400+/2500+ nor the held-out test seed 7 of evaluate.yaml): what stop thresholds and checkpoints
+# are chosen on. The stages' checkpoints are the training runs' outputs (runs/train/...): train them first.
 #   navlab evaluate experiments/navfom_tiny/validate.yaml      (~12 min; every stage is front-camera only)
 name: navfom_tiny_val
 seed: 11
 episodes: 100
 quick_episodes: 2
 out: runs/val
+collections: [collect.yaml, collect_dagger.yaml, collect_dagger2.yaml, collect_dagger3.yaml, collect_dagger4.yaml,
+  collect_dagger5.yaml, collect_dagger6.yaml]
 data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3, data/navfom_tiny_dagger4, data/navfom_tiny_dagger5, data/navfom_tiny_dagger6]
 policies:
   stage1: {type: navfom, checkpoint: runs/train/navfom_tiny/model, threads: 1}

@@ -120,8 +120,8 @@ def held_out_check(cfg: EvalConfig, base: Path, eval_seeds: set[int], collected:
             a bad file fails it at once).
     """
     seeds = set(collected)
-    roots = [_resolve(base, d) for d in cfg.data]
-    present = [r for r in roots if (r / "dataset.json").is_file()]
+    roots = {d: _resolve(base, d) for d in cfg.data}
+    present = [r for r in roots.values() if (r / "dataset.json").is_file()]
     seeds |= training_seeds(present)
     checked = []
     if cfg.collections:
@@ -132,7 +132,7 @@ def held_out_check(cfg: EvalConfig, base: Path, eval_seeds: set[int], collected:
         f"held-out check: {len(eval_seeds & seeds)} of {len(eval_seeds)} evaluation scene seeds occur in the "
         f"training data ({' and '.join(checked) or 'nothing'} checked)"
     )
-    absent = [str(r) for r in roots if r not in present]
+    absent = [d for d, r in roots.items() if r not in present]  # as written: they resolve nowhere
     if absent:
         line += f"; datasets absent, not checked: {', '.join(absent)}"
     return line

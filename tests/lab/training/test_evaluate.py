@@ -83,8 +83,23 @@ def test_held_out_check_counts_overlap_and_names_absent_datasets(setup):
     check = cfg.model_copy(update={"data": [str(data), str(tmp / "gone")], "collections": []})
     line = held_out_check(check, tmp, {*seeds, 5}, set())
     assert line.startswith("held-out check: 2 of 3 evaluation scene seeds occur")
-    assert "(1 datasets checked)" in line and f"not checked: {tmp / 'gone'}" in line
+    assert "(1 datasets checked)" in line and line.endswith(f"not checked: {tmp / 'gone'}")
     only_files = cfg.model_copy(update={"data": [], "collections": ["train/collect.yaml"]})
     collected = collection_seeds([tmp / "train" / "collect.yaml"])
     assert held_out_check(only_files, tmp, {5}, collected).startswith("held-out check: 0 of 1 ")
     assert "(1 collection files checked)" in held_out_check(only_files, tmp, {5}, collected)
+
+
+@pytest.mark.parametrize("name", ["evaluate.yaml", "validate.yaml"])
+def test_shipped_evaluations_are_held_out_from_every_collection_file(name):
+    from lab.runner.episode import episode_seed
+    from lab.training.evaluate import load_eval_config
+
+    root = Path(__file__).resolve().parents[3] / "experiments" / "navfom_tiny"
+    cfg, base = load_eval_config(root / name)
+    files = sorted(p.name for p in root.glob("collect*.yaml") if p.name != "collect_dagger7.yaml")  # 7: not run
+    assert sorted(cfg.collections) == files
+    train = collection_seeds([base / c for c in cfg.collections])
+    assert len(train) == 8910  # every episode of the 7 collections (3650 + 700 + 660 + 660 + 3 x 1080), distinct
+    episodes = max([cfg.episodes, *(t.episodes or 0 for t in cfg.tasks)])
+    assert not train & {episode_seed(cfg.seed, i) for i in range(episodes)}
