@@ -97,7 +97,7 @@ def test_shipped_evaluations_are_held_out_from_every_collection_file(name):
 
     root = Path(__file__).resolve().parents[3] / "experiments" / "navfom_tiny"
     cfg, base = load_eval_config(root / name)
-    files = sorted(p.name for p in root.glob("collect*.yaml") if p.name != "collect_dagger7.yaml")  # 7: not run
+    files = sorted(p.name for p in root.glob("collect*.yaml") if p.name != "collect_dagger7.yaml")  # 7: side branch
     assert sorted(cfg.collections) == files
     train = collection_seeds([base / c for c in cfg.collections])
     assert len(train) == 8910  # every episode of the 7 collections (3650 + 700 + 660 + 660 + 3 x 1080), distinct
