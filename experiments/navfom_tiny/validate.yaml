@@ -1,7 +1,8 @@
 # Validation of a navfom-tiny training run in closed loop, on seed 11 (neither training's 1000+/2000+/2100+/
 # 2200+/2300+/2400+/2500+ nor the held-out test seed 7 of evaluate.yaml): what stop thresholds and checkpoints
 # are chosen on. The stages' checkpoints are the training runs' outputs (runs/train/...): train them first.
-#   navlab evaluate experiments/navfom_tiny/validate.yaml      (~30 min; every stage is front-camera only)
+#   navlab evaluate experiments/navfom_tiny/validate.yaml      (~4 min a stage on 2 cores, measured for 1h)
+# Every stage is front-camera only.
 name: navfom_tiny_val
 seed: 11
 episodes: 100
