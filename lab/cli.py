@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from lab.config import ConfigError, dump_resolved, load_experiment, load_raw
 from lab.data import cli as collect_cli
 from lab.report import cli as report_cli
+from lab.results.store import ResultsDatabaseError
 from lab.serve import cli as serve_cli
 from lab.studies import cli as study_cli
 from lab.sweep import cli as sweep_cli
@@ -119,6 +120,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ConfigError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_USAGE
+    except ResultsDatabaseError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
     except OSError as exc:  # e.g. an output directory that cannot be written
         print(f"error: {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
         return 1

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 from pathlib import Path
@@ -29,7 +30,9 @@ def load_experiment(path: str | Path, overrides: list[str] | tuple[str, ...] = (
     """
     raw = load_raw(path, overrides)
     if "sweep" in raw:
-        raise ConfigError(f"{path}: sweep: a sweep file holds many configs; run it with `navlab sweep` (lab.sweep)")
+        raise ConfigError(
+            f"{clip(str(path))}: sweep: a sweep file holds many configs; run it with `navlab sweep` (lab.sweep)"
+        )
     return validate(raw)
 
 
@@ -53,21 +56,90 @@ def read_yaml_mapping(path: str | Path, what: str = "experiment") -> dict[str, A
     """
     path = Path(path)
     if not path.is_file():
-        raise ConfigError(f"{path}: no such {what} file")
+        raise ConfigError(f"{clip(str(path))}: no such {what} file")
+    if path.stat().st_size > MAX_FILE_BYTES:
+        raise ConfigError(f"{clip(str(path))}: {path.stat().st_size} bytes is too large for a {what} file")
     try:
-        raw = yaml.safe_load(path.read_text())
+        raw = parse_yaml(path.read_text())
+    except ConfigError as exc:
+        raise ConfigError(f"{clip(str(path))}: {exc}") from None
+    except UnicodeDecodeError:
+        raise ConfigError(f"{clip(str(path))}: not a text file") from None
+    if raw is None:
+        raw = {}
+    if not isinstance(raw, dict):
+        raise ConfigError(f"{clip(str(path))}: the top level must be a mapping, got {type(raw).__name__}")
+    return raw
+
+
+# Limits on what a config file may be: far above any real experiment (the largest shipped file has ~200 values,
+# nests 6 deep and is 4 kB), far below what would take a noticeable time or memory to validate.
+MAX_FILE_BYTES = 1 << 20  # [bytes]
+MAX_VALUES = 100_000  # values after expanding YAML aliases ("billion laughs" expands to 10^9)
+MAX_DEPTH = 32  # nesting of mappings and lists
+MAX_TEXT = 80  # characters of an offending value or path quoted in an error line
+
+
+def clip(text: str, limit: int = MAX_TEXT) -> str:
+    """``text`` cut to ``limit`` characters with an ellipsis: errors never quote a whole offending value."""
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def short_repr(value: Any) -> str:
+    """A bounded ``repr`` of ``value``: never walks more than a few items or levels of a large structure."""
+    import reprlib
+
+    r = reprlib.Repr()
+    r.maxlevel, r.maxlist, r.maxtuple, r.maxdict, r.maxstring, r.maxother, r.maxlong = 2, 4, 4, 4, 40, 40, 40
+    return clip(r.repr(value))
+
+
+def parse_yaml(text: str) -> Any:
+    """``yaml.safe_load`` with the limits above.
+
+    Raises:
+        ConfigError: invalid YAML (with line and column), nesting deeper than ``MAX_DEPTH``, more than
+            ``MAX_VALUES`` values once aliases are expanded, or an integer too long to convert.
+    """
+    try:
+        tree = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise ConfigError(f"{path}: invalid YAML{where}: {problem}") from None
-    except UnicodeDecodeError:
-        raise ConfigError(f"{path}: not a text file") from None
-    if raw is None:
-        raw = {}
-    if not isinstance(raw, dict):
-        raise ConfigError(f"{path}: the top level must be a mapping, got {type(raw).__name__}")
-    return raw
+        raise ConfigError(f"invalid YAML{where}: {clip(str(problem))}") from None
+    except RecursionError:
+        raise ConfigError(f"nesting deeper than {MAX_DEPTH} levels") from None
+    except ValueError as exc:  # an integer of thousands of digits (Python's int conversion limit)
+        raise ConfigError(f"invalid value: {clip(str(exc).split(';')[0])}") from None
+    check_tree(tree)
+    return tree
+
+
+def check_tree(tree: Any) -> None:
+    """Refuse a parsed tree nested deeper than ``MAX_DEPTH`` or holding more than ``MAX_VALUES`` values.
+
+    Aliases make a YAML tree a graph whose nodes repeat; counting each node's expanded size once (memoised by
+    identity) measures the expansion without performing it.
+    """
+    sizes: dict[int, int] = {}
+    # iterative post-order walk: the depth guard must not itself recurse
+    stack: list[tuple[Any, int, bool]] = [(tree, 1, False)]
+    while stack:
+        node, depth, done = stack.pop()
+        if not isinstance(node, dict | list):
+            continue
+        if depth > MAX_DEPTH:
+            raise ConfigError(f"nesting deeper than {MAX_DEPTH} levels")
+        children = list(node.values()) if isinstance(node, dict) else node
+        if done:
+            total = 1 + sum(sizes.get(id(c), 1) for c in children)
+            if total > MAX_VALUES:
+                raise ConfigError(f"more than {MAX_VALUES} values once YAML aliases are expanded")
+            sizes[id(node)] = total
+        elif id(node) not in sizes:
+            stack.append((node, depth, True))
+            stack.extend((c, depth + 1, False) for c in children if id(c) not in sizes)
 
 
 def load_yaml_model(path: str | Path, model: type, what: str, overrides: list[str] | tuple[str, ...] = ()) -> Any:
@@ -98,15 +170,15 @@ def apply_override(raw: dict[str, Any], item: str) -> None:
     """Apply one ``"a.b.c=value"`` override to ``raw`` in place, creating mappings on the way."""
     key, sep, text = item.partition("=")
     if not sep or not key.strip():
-        raise ConfigError(f"--set {item}: expected PATH=VALUE")
+        raise ConfigError(f"--set {clip(item)}: expected PATH=VALUE")
     try:
-        value = yaml.safe_load(text)
-    except yaml.YAMLError:
-        raise ConfigError(f"--set {item}: value is not valid YAML") from None
+        value = parse_yaml(text)
+    except ConfigError as exc:
+        raise ConfigError(f"--set {clip(key)}: {exc}") from None
     try:
         set_path(raw, key.strip(), value)
     except ConfigError as exc:
-        raise ConfigError(f"--set {item}: {exc}") from None
+        raise ConfigError(f"--set {clip(key)}: {exc}") from None
 
 
 def set_path(raw: dict[str, Any], path: str, value: Any) -> None:
@@ -117,7 +189,9 @@ def set_path(raw: dict[str, Any], path: str, value: Any) -> None:
     """
     parts = path.split(".")
     if not all(parts):
-        raise ConfigError(f"{path!r}: empty component in the config path")
+        raise ConfigError(f"{clip(path)!r}: empty component in the config path")
+    if len(parts) > MAX_DEPTH:
+        raise ConfigError(f"config path deeper than {MAX_DEPTH} levels")
     node: Any = raw
     for i, part in enumerate(parts[:-1]):
         nxt = node.get(part)
@@ -132,29 +206,39 @@ def set_path(raw: dict[str, Any], path: str, value: Any) -> None:
 
 def format_error(exc: ValidationError, raw: Any) -> str:
     """One line: ``path.to.field: reason, got value`` for the first error of ``exc``."""
-    err = exc.errors(include_url=False)[0]
+    err = exc.errors(include_url=False, include_input=False, include_context=True)[0]
+    got = _first_input(exc)
     path = _data_path(err["loc"], raw)
     kind, msg = err["type"], err["msg"]
-    got = err.get("input")
     if kind == "union_tag_invalid":
         ctx = err.get("ctx", {})
         expected = ctx.get("expected_tags", "").replace("'", "")
         section = path[-1] if path else "component"
-        return f"{_join([*path, 'type'])}: unknown {section} type {ctx.get('tag')!r} (expected one of: {expected})"
+        tag = clip(str(ctx.get("tag")), 40)
+        return f"{_join([*path, 'type'])}: unknown {section} type {tag!r} (expected one of: {expected})"
     if kind == "extra_forbidden":
         return f"{_join(path)}: unknown key"
     if kind == "missing":
         return f"{_join(path)}: required field is missing"
-    reason = _reason(kind, msg, err.get("ctx", {}))
+    reason = clip(_reason(kind, msg, err.get("ctx", {})), 160)
     if kind in ("value_error", "assertion_error") or got is None or isinstance(got, dict):
         return f"{_join(path)}: {reason}"
-    return f"{_join(path)}: {reason}, got {got!r}"
+    return f"{_join(path)}: {reason}, got {short_repr(got)}"
+
+
+def _first_input(exc: ValidationError) -> Any:
+    """The offending value of the first error, without pydantic copying every error's whole input."""
+    for err in exc.errors(include_url=False, include_context=False):
+        return err.get("input")
+    return None
 
 
 def _reason(kind: str, msg: str, ctx: dict[str, Any]) -> str:
     bounds = {"greater_than": ">", "greater_than_equal": ">=", "less_than": "<", "less_than_equal": "<="}
     if kind in bounds and ctx:
         return f"must be {bounds[kind]} {next(iter(ctx.values()))}"
+    if kind in ("model_type", "model_attributes_type", "dict_type"):
+        return "must be a mapping (a section of keys)"
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, ") :]
     return msg[0].lower() + msg[1:] if msg else kind
@@ -169,14 +253,32 @@ def _data_path(loc: tuple[Any, ...], raw: Any) -> list[str]:
         in_list = isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node)
         if in_dict or in_list:
             node = node[part]
-            out.append(str(part))
-        elif isinstance(node, dict | list):
-            # a union member's name or tag: not part of the user's path
+            out.append(clip(str(part), 40))
+        elif isinstance(part, str) and (part in _union_tags() or not part.isidentifier()):
+            # a union member's tag ("wheeled") or name ("function-after[...]"): not part of the user's path
             continue
-        else:
-            out.append(str(part))
+        elif isinstance(node, dict):  # a missing key: the error is about it
+            out.append(clip(str(part), 40))
             node = None
+        else:  # a scalar (or null) where a section belongs: the error is about the value itself
+            break
     return out
+
+
+@functools.cache
+def _union_tags() -> frozenset[str]:
+    """Every component ``type`` tag of the schema (they appear in pydantic's error locations)."""
+    from lab.config import strict
+
+    tags: set[str] = set()
+    todo = list(strict.Section.__subclasses__())
+    while todo:
+        cls = todo.pop()
+        todo.extend(cls.__subclasses__())
+        field = cls.model_fields.get("type")
+        if field is not None and isinstance(field.default, str):
+            tags.add(field.default)
+    return frozenset(tags)
 
 
 def _join(path: list[str]) -> str:

@@ -10,10 +10,31 @@ import math
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, field_validator, model_validator
+from pydantic import BaseModel, Discriminator, Field, Tag, field_validator, model_validator
 
-PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+from lab.config.strict import Section
+
+# Every number is finite (lab.config.strict); these also cap what no body, scene or gain on this machine can be
+# (1e6 of any SI unit), so 1e308 never reaches a simulator. Fields that have a physical range say so themselves.
+PositiveFloat = Annotated[float, Field(gt=0, le=1e6, allow_inf_nan=False)]
+NonNegFloat = Annotated[float, Field(ge=0, le=1e6, allow_inf_nan=False)]
+Seed = Annotated[int, Field(ge=0, le=2**32 - 1)]
+MAX_GRID_CELLS = 4_000_000  # a scene's occupancy grid: 2000 x 2000 cells, ~0.1 GB of planning fields
+
+
+def bounded(lo: float, hi: float, *, open_lo: bool = False) -> Any:
+    """A finite float in ``[lo, hi]`` (``(lo, hi]`` with ``open_lo``)."""
+    return Annotated[float, Field(gt=lo, le=hi) if open_lo else Field(ge=lo, le=hi)]
+
+
+def check_grid(size_x: float, size_y: float, resolution: float) -> None:
+    """Refuse a scene whose occupancy grid would exceed ``MAX_GRID_CELLS`` cells."""
+    cells = math.ceil(size_x / resolution) * math.ceil(size_y / resolution)
+    if cells > MAX_GRID_CELLS:
+        raise ValueError(
+            f"{size_x:g} x {size_y:g} m at {resolution:g} m cells is {cells} grid cells, more than {MAX_GRID_CELLS}; "
+            "use a smaller scene or a coarser resolution"
+        )
 
 
 def by_type(default: str) -> Discriminator:
@@ -36,12 +57,6 @@ def tagged(*members: type[BaseModel], default: str) -> Any:
     return Annotated[union[0] if len(union) == 1 else Union[union], by_type(default)]  # noqa: UP007
 
 
-class Section(BaseModel):
-    """Base of every config section: unknown keys are errors, values are immutable once validated."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
 # ---------------------------------------------------------------------------------------------- scenes
 
 
@@ -49,40 +64,57 @@ class IndoorSceneConfig(Section):
     """A procedurally generated apartment (``scenes.indoor``)."""
 
     type: Literal["indoor"] = "indoor"
-    seed: int | None = Field(None, description="scene seed; null: a new apartment per episode")
+    seed: Seed | None = Field(None, description="scene seed; null: a new apartment per episode")
     rooms: int = Field(4, ge=1, le=8, description="number of rooms (1: a studio)")
-    size: tuple[PositiveFloat, PositiveFloat] = Field((9.0, 7.0), description="apartment width, depth [m]")
+    size: tuple[bounded(3.0, 40.0), bounded(3.0, 40.0)] = Field((9.0, 7.0), description="apartment width, depth [m]")
     furniture_per_room: int = Field(3, ge=0, le=8)
     door_width: float = Field(1.0, ge=0.7, le=2.0, description="doorway width [m]")
-    wall_height: PositiveFloat = 2.5
+    wall_height: bounded(1.0, 10.0) = Field(2.5, description="[m]")
     resolution: float = Field(0.05, gt=0.01, le=0.2, description="occupancy grid cell [m]")
     renderer: Literal["tiny", "egl"] = Field("tiny", description="TinyRenderer (CPU) or the EGL plugin (GPU)")
+
+    @model_validator(mode="after")
+    def _grid(self) -> IndoorSceneConfig:
+        check_grid(*self.size, self.resolution)
+        return self
 
 
 class EmptySceneConfig(Section):
     """A flat floor with no obstacles, for controller tests (``scenes.empty``)."""
 
     type: Literal["empty"] = "empty"
-    seed: int | None = None
-    size: PositiveFloat = Field(20.0, description="side of the square floor [m]")
+    seed: Seed | None = None
+    size: bounded(2.0, 100.0) = Field(20.0, description="side of the square floor [m]")
     resolution: float = Field(0.05, gt=0.01, le=0.5)
     renderer: Literal["tiny", "egl"] = "tiny"
+
+    @model_validator(mode="after")
+    def _grid(self) -> EmptySceneConfig:
+        check_grid(self.size, self.size, self.resolution)
+        return self
 
 
 class OutdoorSceneConfig(Section):
     """A procedurally generated city district to fly in (``scenes.outdoor``)."""
 
     type: Literal["outdoor"] = "outdoor"
-    seed: int | None = Field(None, description="scene seed; null: a new district per episode")
-    size: PositiveFloat = Field(100.0, description="side of the square district [m]")
+    seed: Seed | None = Field(None, description="scene seed; null: a new district per episode")
+    size: bounded(20.0, 500.0) = Field(100.0, description="side of the square district [m]")
     blocks: int = Field(4, ge=1, le=10, description="city blocks per side")
     street_width: float = Field(12.0, ge=4.0, le=40.0, description="[m]")
-    building_height: tuple[PositiveFloat, PositiveFloat] = Field((6.0, 30.0), description="min, max [m]")
+    building_height: tuple[bounded(1.0, 200.0), bounded(1.0, 200.0)] = Field((6.0, 30.0), description="min, max [m]")
     trees: int = Field(40, ge=0, le=500)
     landmarks: int = Field(4, ge=0, le=20, description="distinctly coloured named structures (towers, domes)")
-    ceiling: PositiveFloat = Field(40.0, description="highest altitude flown and planned [m]")
+    ceiling: bounded(3.0, 200.0) = Field(40.0, description="highest altitude flown and planned [m]")
     resolution: float = Field(0.5, gt=0.05, le=2.0, description="occupancy grid cell [m]")
     renderer: Literal["tiny", "egl"] = "tiny"
+
+    @model_validator(mode="after")
+    def _shape(self) -> OutdoorSceneConfig:
+        check_grid(self.size, self.size, self.resolution)
+        if self.building_height[1] < self.building_height[0]:
+            raise ValueError(f"building_height: max {self.building_height[1]} is below min {self.building_height[0]}")
+        return self
 
 
 class DrivingSceneConfig(Section):
@@ -93,7 +125,7 @@ class DrivingSceneConfig(Section):
 
     type: Literal["driving"] = "driving"
     scenario: Literal["highway", "merge", "roundabout", "intersection"] = "highway"
-    seed: int | None = Field(None, description="traffic seed; null: the episode's")
+    seed: Seed | None = Field(None, description="traffic seed; null: the episode's")
     vehicles: int | None = Field(None, ge=0, le=200, description="other vehicles at the start")
     density: PositiveFloat = Field(1.0, le=5.0, description="traffic density (highway spacing, intersection spawns)")
     lanes: int | None = Field(None, ge=1, le=6, description="lanes of the highway, merge main road or roundabout")
@@ -104,7 +136,9 @@ class DrivingSceneConfig(Section):
     control_hz: int = Field(10, ge=1, le=100, description="ego action rate, highway-env policy_frequency [Hz]")
     traffic_collisions: bool = Field(False, description="also check traffic-traffic collisions (N^2 per step)")
     mirror: bool = Field(True, description="build the PyBullet mirror (road, vehicles) the cameras render")
-    mirror_margin: PositiveFloat = Field(150.0, description="road mirrored this far beyond the ego's reach [m]")
+    mirror_margin: bounded(0.0, 1000.0, open_lo=True) = Field(
+        150.0, description="road mirrored this far beyond the ego's reach [m]"
+    )
     resolution: float = Field(0.5, gt=0.05, le=2.0, description="drivable-area grid cell [m]")
     renderer: Literal["tiny", "egl"] = "tiny"
 
@@ -125,10 +159,14 @@ SceneConfig = tagged(IndoorSceneConfig, EmptySceneConfig, OutdoorSceneConfig, Dr
 class LimitsConfig(Section):
     """Kinematic limits, heading frame (forward, lateral, vertical) and yaw."""
 
-    v_max: tuple[PositiveFloat, PositiveFloat, PositiveFloat]
-    a_max: tuple[PositiveFloat, PositiveFloat, PositiveFloat]
-    yaw_rate_max: PositiveFloat
-    yaw_acc_max: PositiveFloat
+    v_max: tuple[bounded(0, 100, open_lo=True), bounded(0, 100, open_lo=True), bounded(0, 100, open_lo=True)] = Field(
+        ..., description="[m/s]"
+    )
+    a_max: tuple[bounded(0, 100, open_lo=True), bounded(0, 100, open_lo=True), bounded(0, 100, open_lo=True)] = Field(
+        ..., description="[m/s^2]"
+    )
+    yaw_rate_max: bounded(0, 50, open_lo=True) = Field(..., description="[rad/s]")
+    yaw_acc_max: bounded(0, 500, open_lo=True) = Field(..., description="[rad/s^2]")
 
 
 class CameraConfig(Section):
@@ -146,11 +184,11 @@ class WheeledRobotConfig(Section):
     """A differential-drive base on PyBullet physics (``robots.wheeled``)."""
 
     type: Literal["wheeled"] = "wheeled"
-    mass: PositiveFloat = Field(6.0, description="chassis mass [kg]")
+    mass: bounded(0.5, 500.0) = Field(6.0, description="chassis mass [kg]")
     wheel_radius: float = Field(0.05, gt=0.01, le=0.3, description="[m]")
     track_width: float = Field(0.30, gt=0.1, le=0.5, description="distance between the wheels [m]")
-    wheel_torque_max: PositiveFloat = Field(1.5, description="per-wheel motor torque limit [N m]")
-    wheel_speed_max: PositiveFloat = Field(20.0, description="per-wheel speed limit [rad/s]")
+    wheel_torque_max: bounded(0.0, 100.0, open_lo=True) = Field(1.5, description="per-wheel motor torque limit [N m]")
+    wheel_speed_max: bounded(0.0, 500.0, open_lo=True) = Field(20.0, description="per-wheel speed limit [rad/s]")
     limits: LimitsConfig | None = Field(None, description="null: the robot's declared limits")
     cameras: list[CameraConfig] | None = Field(None, description="null: the default rig (1 front camera)")
 
@@ -158,23 +196,25 @@ class WheeledRobotConfig(Section):
 class WindConfig(Section):
     """Disturbances acting on a UAV: constant wind, Ornstein-Uhlenbeck gusts, linear drag."""
 
-    velocity: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="mean wind, world frame [m/s]")
-    gust_std: NonNegFloat = Field(0.0, description="gust speed standard deviation per axis [m/s]")
-    gust_tau: PositiveFloat = Field(2.0, description="gust correlation time [s]")
-    drag: NonNegFloat = Field(0.0, description="linear drag on the air-relative velocity [N s/m]")
+    velocity: tuple[bounded(-40, 40), bounded(-40, 40), bounded(-40, 40)] = Field(
+        (0.0, 0.0, 0.0), description="mean wind, world frame [m/s] (40: a storm no quadrotor here flies in)"
+    )
+    gust_std: bounded(0.0, 20.0) = Field(0.0, description="gust speed standard deviation per axis [m/s]")
+    gust_tau: bounded(0.01, 600.0) = Field(2.0, description="gust correlation time [s]")
+    drag: bounded(0.0, 10.0) = Field(0.0, description="linear drag on the air-relative velocity [N s/m]")
 
 
 class UavRobotConfig(Section):
     """A quadrotor with Drake's QuadrotorPlant dynamics (``robots.uav``); defaults are Drake's."""
 
     type: Literal["uav"] = "uav"
-    mass: PositiveFloat = Field(0.775, description="[kg]")
-    arm_length: PositiveFloat = Field(0.15, description="rotor distance from the centre [m]")
-    inertia: tuple[PositiveFloat, PositiveFloat, PositiveFloat] = Field(
+    mass: bounded(0.01, 50.0) = Field(0.775, description="[kg]")
+    arm_length: bounded(0.02, 2.0) = Field(0.15, description="rotor distance from the centre [m]")
+    inertia: tuple[bounded(1e-6, 10.0), bounded(1e-6, 10.0), bounded(1e-6, 10.0)] = Field(
         (0.0015, 0.0025, 0.0035), description="principal moments [kg m^2]"
     )
-    k_f: PositiveFloat = Field(1.0, description="thrust coefficient (Drake's kF)")
-    k_m: PositiveFloat = Field(0.0245, description="moment coefficient (Drake's kM)")
+    k_f: bounded(0.0, 100.0, open_lo=True) = Field(1.0, description="thrust coefficient (Drake's kF)")
+    k_m: bounded(0.0, 10.0, open_lo=True) = Field(0.0245, description="moment coefficient (Drake's kM)")
     thrust_to_weight: float = Field(2.5, gt=1.05, le=10.0, description="all rotors at full thrust / weight")
     max_tilt_deg: float = Field(35.0, gt=5, lt=80, description="tilt the limits are derived for")
     crash_tilt_deg: float = Field(80.0, gt=10, le=180, description="attitude beyond this is a crash")
@@ -191,21 +231,21 @@ class QuadrupedMultibodyConfig(Section):
     control_hz: float = Field(500.0, ge=50, le=2000, description="locomotion controller rate [Hz]")
     gait_period: float = Field(0.36, gt=0.1, le=2.0, description="full trot cycle [s]")
     swing_height: float = Field(0.07, gt=0, le=0.2, description="foot clearance at mid-swing [m]")
-    raibert_gain: NonNegFloat = Field(
+    raibert_gain: bounded(0.0, 1.0) = Field(
         0.17, description="foot placement gain on the velocity error [s] (~sqrt(h / g), the capture point's)"
     )
     attitude_gain: NonNegFloat = Field(
         1.0, le=3.0, description="stance foot targets turned by this times the trunk's tilt (0: no attitude feedback)"
     )
-    kp: PositiveFloat = Field(60.0, description="joint stiffness of the PD loop [N m/rad]")
-    kd: NonNegFloat = Field(2.0, description="joint damping of the PD loop [N m s/rad]")
-    friction: PositiveFloat = Field(0.8, description="foot-ground Coulomb friction coefficient")
-    mass_scale: PositiveFloat = Field(1.0, description="multiplies every link's mass and inertia (mismatch)")
+    kp: bounded(0.0, 1000.0, open_lo=True) = Field(60.0, description="joint stiffness of the PD loop [N m/rad]")
+    kd: bounded(0.0, 100.0) = Field(2.0, description="joint damping of the PD loop [N m s/rad]")
+    friction: bounded(0.0, 3.0, open_lo=True) = Field(0.8, description="foot-ground Coulomb friction coefficient")
+    mass_scale: bounded(0.25, 4.0) = Field(1.0, description="multiplies every link's mass and inertia (mismatch)")
     stance_width: float = Field(0.0, ge=-0.05, le=0.1, description="feet this far outside the thigh joints [m]")
-    cmd_accel: tuple[PositiveFloat, PositiveFloat] = Field(
+    cmd_accel: tuple[bounded(0, 20, open_lo=True), bounded(0, 20, open_lo=True)] = Field(
         (2.0, 1.5), description="rate limit on the commanded forward, lateral velocity [m/s^2]"
     )
-    cmd_yaw_acc: PositiveFloat = Field(4.0, description="rate limit on the commanded yaw rate [rad/s^2]")
+    cmd_yaw_acc: bounded(0, 50, open_lo=True) = Field(4.0, description="rate limit on the commanded yaw rate [rad/s^2]")
 
 
 class QuadrupedRobotConfig(Section):
@@ -220,17 +260,21 @@ class QuadrupedRobotConfig(Section):
     type: Literal["quadruped"] = "quadruped"
     fidelity: Literal["template", "multibody"] = "template"
     # Defaults fitted to the multibody A1's gait-averaged step responses (`navlab bench template-fit`).
-    tau_v: PositiveFloat = Field(0.075, description="velocity response time constant [s]")
-    tau_w: PositiveFloat = Field(0.04, description="yaw-rate response time constant [s]")
-    accel_max: tuple[PositiveFloat, PositiveFloat] = Field((1.55, 1.43), description="forward, lateral [m/s^2]")
-    yaw_acc_max: PositiveFloat = Field(4.0, description="[rad/s^2]")
-    speed_max: tuple[PositiveFloat, PositiveFloat] = Field((1.0, 0.5), description="forward, lateral [m/s]")
-    yaw_rate_max: PositiveFloat = Field(1.5, description="[rad/s]")
-    gait_hz: PositiveFloat = Field(2.5, description="trot frequency [Hz]")
-    bob: NonNegFloat = Field(0.001, description="body height oscillation amplitude [m]")
-    sway: NonNegFloat = Field(0.001, description="lateral oscillation amplitude [m]")
-    base_height: PositiveFloat = Field(0.28, description="nominal standing height of the base [m]")
-    fall_height: PositiveFloat = Field(0.15, description="base lower than this is a fall [m]")
+    tau_v: bounded(0.005, 2.0) = Field(0.075, description="velocity response time constant [s]")
+    tau_w: bounded(0.005, 2.0) = Field(0.04, description="yaw-rate response time constant [s]")
+    accel_max: tuple[bounded(0, 20, open_lo=True), bounded(0, 20, open_lo=True)] = Field(
+        (1.55, 1.43), description="forward, lateral [m/s^2]"
+    )
+    yaw_acc_max: bounded(0, 50, open_lo=True) = Field(4.0, description="[rad/s^2]")
+    speed_max: tuple[bounded(0, 5, open_lo=True), bounded(0, 5, open_lo=True)] = Field(
+        (1.0, 0.5), description="forward, lateral [m/s]"
+    )
+    yaw_rate_max: bounded(0, 10, open_lo=True) = Field(1.5, description="[rad/s]")
+    gait_hz: bounded(0.2, 10.0) = Field(2.5, description="trot frequency [Hz]")
+    bob: bounded(0.0, 0.1) = Field(0.001, description="body height oscillation amplitude [m]")
+    sway: bounded(0.0, 0.1) = Field(0.001, description="lateral oscillation amplitude [m]")
+    base_height: bounded(0.1, 1.5) = Field(0.28, description="nominal standing height of the base [m]")
+    fall_height: bounded(0.0, 1.5, open_lo=True) = Field(0.15, description="base lower than this is a fall [m]")
     fall_tilt_deg: float = Field(45.0, gt=5, lt=90, description="roll or pitch beyond this is a fall")
     physics_hz: float = Field(
         100.0, ge=50, le=2000, description="integration rate [Hz] (RK3: h / tau = 0.04 keeps it exact to ~1e-4)"
@@ -239,6 +283,12 @@ class QuadrupedRobotConfig(Section):
     cameras: list[CameraConfig] | None = Field(None, description="null: one front camera")
 
     multibody: QuadrupedMultibodyConfig = Field(default_factory=lambda: QuadrupedMultibodyConfig())
+
+    @model_validator(mode="after")
+    def _fall(self) -> QuadrupedRobotConfig:
+        if self.fall_height >= self.base_height:
+            raise ValueError(f"fall_height ({self.fall_height}) must be below base_height ({self.base_height})")
+        return self
 
 
 class CarRobotConfig(Section):
@@ -370,9 +420,11 @@ class ExpertPolicyConfig(Section):
     """Shortest path on the occupancy grid with clearance (``lab.policies.expert``)."""
 
     type: Literal["expert"] = "expert"
-    spacing: PositiveFloat | None = Field(None, description="waypoint spacing [m]; null: the family's")
+    spacing: bounded(0.0, 20.0, open_lo=True) | None = Field(
+        None, description="waypoint spacing [m]; null: the family's"
+    )
     turn_in_place_deg: float = Field(60.0, gt=0, le=180, description="turn on the spot above this error")
-    stop_margin: NonNegFloat | None = Field(
+    stop_margin: bounded(0.0, 25.0) | None = Field(
         None,
         description="stop this far inside the success radius [m], at most half of it; null: the task's (0.3 m "
         "for point and object goals)",
@@ -383,7 +435,9 @@ class ConstantVelocityPolicyConfig(Section):
     """Keeps going straight ahead at a constant speed (``lab.policies.constant_velocity``)."""
 
     type: Literal["constant_velocity"] = "constant_velocity"
-    spacing: PositiveFloat | None = Field(None, description="waypoint spacing [m]; null: the family's")
+    spacing: bounded(0.0, 20.0, open_lo=True) | None = Field(
+        None, description="waypoint spacing [m]; null: the family's"
+    )
     yaw_step_deg: float = Field(0.0, ge=-45, le=45, description="yaw change per waypoint")
 
 
@@ -408,7 +462,7 @@ class NavFoMPolicyConfig(Section):
     budget: int | None = Field(
         None, ge=66, le=1_000_000, description="BATS token budget B; null: the model's (a checkpoint's training budget)"
     )
-    stop_distance: NonNegFloat = Field(
+    stop_distance: bounded(0.0, 5.0) = Field(
         0.15,
         description="a plan whose waypoints all lie this close to the body (and turn less than stop_yaw_deg) "
         "is the STOP action [m]; 0: never",
@@ -481,14 +535,19 @@ class ReplayPolicyConfig(Section):
     on_end: Literal["stop", "finish"] = Field(
         "stop", description="after the last plan: stop, or finish the last plan (its waypoints ahead) first"
     )
-    finish_tolerance: PositiveFloat = Field(0.15, description="finish: the last waypoint counts as reached within [m]")
+    finish_tolerance: bounded(0.0, 5.0, open_lo=True) = Field(
+        0.15, description="finish: the last waypoint counts as reached within [m]"
+    )
     finish_ticks: int = Field(20, ge=1, le=1000, description="finish: planning ticks allowed before stopping anyway")
 
     @field_validator("file")
     @classmethod
     def _file_exists(cls, value: str) -> str:
         if not Path(value).is_file():
-            raise ValueError(f"no such replay file {value!r}")
+            raise ValueError(f"no such replay file {value[:80]!r}")
+        from lab.policies.replay import read_replay  # here: the module imports this schema
+
+        read_replay(value)  # a file that is not a replay fails now, with its reason, not at run time
         return value
 
 
@@ -509,11 +568,13 @@ class PointGoalTaskConfig(Section):
     """Reach a point (``lab.tasks.point_goal``)."""
 
     type: Literal["point_goal"] = "point_goal"
-    success_radius: PositiveFloat = 1.0
-    min_distance: NonNegFloat = Field(3.0, description="minimum geodesic start-goal distance [m]")
-    max_distance: PositiveFloat = Field(30.0, description="maximum geodesic start-goal distance [m]")
+    success_radius: bounded(0.0, 50.0, open_lo=True) = Field(1.0, description="distance to the goal point [m]")
+    min_distance: bounded(0.0, 1000.0) = Field(3.0, description="minimum geodesic start-goal distance [m]")
+    max_distance: bounded(0.0, 1000.0, open_lo=True) = Field(
+        30.0, description="maximum geodesic start-goal distance [m]"
+    )
     require_stop: bool = Field(True, description="success needs the policy's stop plan inside the radius")
-    altitude: tuple[NonNegFloat, NonNegFloat] | None = Field(
+    altitude: tuple[bounded(0.0, 200.0), bounded(0.0, 200.0)] | None = Field(
         None, description="flying bodies: start and goal altitude band [m]; null: 1 m to min(ceiling - 0.6, 10) m"
     )
 
@@ -521,6 +582,8 @@ class PointGoalTaskConfig(Section):
     def _distances(self) -> PointGoalTaskConfig:
         if self.max_distance <= self.min_distance:
             raise ValueError(f"max_distance must exceed min_distance ({self.min_distance})")
+        if self.altitude is not None and self.altitude[1] < self.altitude[0]:
+            raise ValueError(f"altitude: max {self.altitude[1]} is below min {self.altitude[0]}")
         return self
 
 
@@ -529,8 +592,8 @@ class ObjectGoalTaskConfig(Section):
 
     type: Literal["object_goal"] = "object_goal"
     target: str | None = Field(None, description='e.g. "red chair" or "chair"; null: a random object')
-    success_radius: PositiveFloat = Field(1.0, description="distance to the object's footprint [m]")
-    min_distance: NonNegFloat = Field(2.0, description="minimum geodesic start-goal distance [m]")
+    success_radius: bounded(0.0, 10.0, open_lo=True) = Field(1.0, description="distance to the object's footprint [m]")
+    min_distance: bounded(0.0, 100.0) = Field(2.0, description="minimum geodesic start-goal distance [m]")
     require_stop: bool = True
     expert_view: Literal["map", "cameras"] = Field(
         "map",
@@ -564,9 +627,11 @@ class VLNTaskConfig(Section):
     """Follow a route instruction through the apartment, R2R / VLN-CE style (``lab.tasks.vln``)."""
 
     type: Literal["vln"] = "vln"
-    success_radius: PositiveFloat = Field(3.0, description="geodesic distance to the route's end [m] (VLN-CE: 3)")
-    min_length: PositiveFloat = Field(5.0, description="shortest route [m]")
-    max_length: PositiveFloat = Field(20.0, description="longest route [m]")
+    success_radius: bounded(0.0, 20.0, open_lo=True) = Field(
+        3.0, description="geodesic distance to the route's end [m] (VLN-CE: 3)"
+    )
+    min_length: bounded(0.0, 200.0, open_lo=True) = Field(5.0, description="shortest route [m]")
+    max_length: bounded(0.0, 200.0, open_lo=True) = Field(20.0, description="longest route [m]")
     rooms: tuple[Annotated[int, Field(ge=2, le=8)], Annotated[int, Field(ge=2, le=8)]] = Field(
         (2, 4), description="rooms a route runs through: min, max"
     )
@@ -587,8 +652,8 @@ class ObjectSearchTaskConfig(Section):
 
     type: Literal["object_search"] = "object_search"
     target: str | None = Field(None, description='e.g. "blue couch", "large bookcase"; null: a random object')
-    success_radius: PositiveFloat = Field(1.0, description="distance to the object's footprint [m]")
-    min_distance: NonNegFloat = Field(3.0, description="minimum geodesic start-goal distance [m]")
+    success_radius: bounded(0.0, 10.0, open_lo=True) = Field(1.0, description="distance to the object's footprint [m]")
+    min_distance: bounded(0.0, 100.0) = Field(3.0, description="minimum geodesic start-goal distance [m]")
     view_range: float = Field(5.0, gt=0.5, le=30.0, description="farthest an object counts as seen [m]")
     hidden_start: bool = Field(True, description="no matching object in view from the start")
     color_probability: float = Field(0.8, ge=0, le=1, description="chance a random target is named with colour")
@@ -602,11 +667,15 @@ class TrackingTaskConfig(Section):
     shirt: str | None = Field(None, description='the target\'s shirt colour, e.g. "blue"; null: random')
     distractors: int = Field(2, ge=0, le=6, description="other people walking about")
     hard: bool = Field(False, description="distractors wear the target's shirt colour")
-    speed: tuple[PositiveFloat, PositiveFloat] = Field(
+    speed: tuple[bounded(0.05, 2.5), bounded(0.05, 2.5)] = Field(
         (0.4, 0.5), description="walking speed range [m/s] (a slow walk about a flat; a 0.7 m/s base needs margin)"
     )
-    band: tuple[NonNegFloat, PositiveFloat] = Field((1.0, 3.0), description="following distance band [m]")
-    follow_distance: PositiveFloat = Field(1.3, description="distance the expert keeps behind the target [m]")
+    band: tuple[bounded(0.0, 20.0), bounded(0.0, 20.0, open_lo=True)] = Field(
+        (1.0, 3.0), description="following distance band [m]"
+    )
+    follow_distance: bounded(0.0, 20.0, open_lo=True) = Field(
+        1.3, description="distance the expert keeps behind the target [m]"
+    )
     view_range: float = Field(6.0, gt=0.5, le=30.0, description="farthest the target counts as in view [m]")
 
     @model_validator(mode="after")
@@ -625,10 +694,14 @@ class UavVlnTaskConfig(Section):
 
     type: Literal["uav_vln"] = "uav_vln"
     target: str | None = Field(None, description='e.g. "red tower"; null: a random landmark')
-    success_radius: PositiveFloat = Field(5.0, description="3-D geodesic distance to the landing point [m]")
-    min_distance: NonNegFloat = Field(20.0, description="minimum geodesic start-goal distance [m]")
-    max_distance: PositiveFloat = Field(150.0, description="maximum geodesic start-goal distance [m]")
-    altitude: tuple[NonNegFloat, NonNegFloat] = Field((2.0, 8.0), description="start altitude band [m]")
+    success_radius: bounded(0.0, 50.0, open_lo=True) = Field(
+        5.0, description="3-D geodesic distance to the landing point [m]"
+    )
+    min_distance: bounded(0.0, 1000.0) = Field(20.0, description="minimum geodesic start-goal distance [m]")
+    max_distance: bounded(0.0, 1000.0, open_lo=True) = Field(
+        150.0, description="maximum geodesic start-goal distance [m]"
+    )
+    altitude: tuple[bounded(0.0, 200.0), bounded(0.0, 200.0)] = Field((2.0, 8.0), description="start altitude band [m]")
     hover: float = Field(2.5, gt=0.5, le=10.0, description="landing point above the landmark's top [m]")
     landmark_probability: float = Field(0.5, ge=0, le=1, description="chance the route passes another landmark")
     require_stop: bool = True
@@ -637,6 +710,8 @@ class UavVlnTaskConfig(Section):
     def _distances(self) -> UavVlnTaskConfig:
         if self.max_distance <= self.min_distance:
             raise ValueError(f"max_distance must exceed min_distance ({self.min_distance})")
+        if self.altitude[1] < self.altitude[0]:
+            raise ValueError(f"altitude: max {self.altitude[1]} is below min {self.altitude[0]}")
         return self
 
 
@@ -659,9 +734,9 @@ class RunnerConfig(Section):
 
     policy_hz: float = Field(2.0, gt=0, le=50, description="planning rate [Hz]")
     control_hz: float | None = Field(None, gt=0, le=1000, description="null: the controller's rate")
-    max_time_s: PositiveFloat = Field(90.0, description="episode timeout [s]")
-    stuck_time_s: PositiveFloat = Field(10.0, description="window of the stuck test [s]")
-    stuck_distance: NonNegFloat = Field(
+    max_time_s: bounded(0.0, 3600.0, open_lo=True) = Field(90.0, description="episode timeout, simulated [s]")
+    stuck_time_s: bounded(0.0, 600.0, open_lo=True) = Field(10.0, description="window of the stuck test [s]")
+    stuck_distance: bounded(0.0, 10.0) = Field(
         0.15, description="staying this close to where the window began, all through it, is stuck [m]"
     )
     end_on_collision: bool = False
@@ -681,7 +756,7 @@ class ExecutionConfig(Section):
     latency_s: NonNegFloat = Field(0.0, le=10.0, description="injected observation-to-plan delay, simulated [s]")
     jitter_s: NonNegFloat = Field(0.0, le=10.0, description="extra delay per request, uniform in [0, jitter_s] [s]")
     loss: float = Field(0.0, ge=0, le=1, description="probability a request is dropped (its plan never arrives)")
-    seed: int = Field(0, ge=0, description="seed of the jitter and loss draws (mixed with the episode seed)")
+    seed: Seed = Field(0, description="seed of the jitter and loss draws (mixed with the episode seed)")
 
     @model_validator(mode="after")
     def _sync_is_ideal(self) -> ExecutionConfig:
@@ -694,8 +769,8 @@ class TimingConfig(Section):
     """Time parameterisation of plans (``lab.timing``)."""
 
     grid_points: int = Field(50, ge=10, le=1000, description="toppra grid size")
-    yaw_length: PositiveFloat = Field(0.3, description="metres of path per radian of yaw [m/rad]")
-    max_reach: PositiveFloat | None = Field(None, description="[m]; null: 4x the family's x scale")
+    yaw_length: bounded(0.0, 10.0, open_lo=True) = Field(0.3, description="metres of path per radian of yaw [m/rad]")
+    max_reach: bounded(0.0, 1000.0, open_lo=True) | None = Field(None, description="[m]; null: 4x the family's x scale")
     sample_dt: float = Field(0.01, gt=0, le=0.1, description="reference sampling step [s]")
 
 
@@ -732,7 +807,7 @@ class PerturbationConfig(Section):
     multibody quadruped's mass (``robot.multibody``) have their own sections.
     """
 
-    seed: int = Field(0, ge=0, description="seed of the noise and drift draws (mixed with the episode seed)")
+    seed: Seed = Field(0, description="seed of the noise and drift draws (mixed with the episode seed)")
     image_noise_std: NonNegFloat = Field(0.0, le=255, description="Gaussian RGB noise std [intensity, 0-255]")
     depth_noise_std: NonNegFloat = Field(0.0, le=10, description="Gaussian depth noise std [m]")
     camera: CameraErrorConfig = Field(default_factory=CameraErrorConfig)
@@ -750,13 +825,15 @@ class MetricsConfig(Section):
     """Optional per-episode metrics (``lab.metrics.predicted_collision``)."""
 
     predicted_collision: bool = Field(False, description="check every plan against the depth cameras' point cloud")
-    clearance: PositiveFloat | None = Field(
+    clearance: bounded(0.0, 5.0, open_lo=True) | None = Field(
         None, description="a plan closer than this is a collision [m]; null: body radius"
     )
     path_step: float = Field(0.05, gt=0.005, le=0.5, description="interpolation step along the plan [m]")
     floor_margin: NonNegFloat = Field(0.05, le=1.0, description="ground bodies: points this low are floor [m]")
-    max_height: PositiveFloat = Field(1.5, description="ground bodies: points above this clear the body [m]")
-    max_range: PositiveFloat = Field(8.0, description="depth beyond this is not an obstacle [m]")
+    max_height: bounded(0.0, 200.0, open_lo=True) = Field(
+        1.5, description="ground bodies: points above this clear the body [m]"
+    )
+    max_range: bounded(0.0, 200.0, open_lo=True) = Field(8.0, description="depth beyond this is not an obstacle [m]")
 
 
 class OutputConfig(Section):
@@ -772,8 +849,8 @@ class OutputConfig(Section):
 class ExperimentConfig(Section):
     """One experiment: a scene, a body, its controller, a policy and a task, run for ``episodes``."""
 
-    name: str = Field("experiment", min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
-    seed: int = Field(0, ge=0)
+    name: str = Field("experiment", min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$")
+    seed: Seed = Field(0, description="base seed; episode i uses an independent seed derived from (seed, i)")
     episodes: int = Field(1, ge=1, le=100000)
     scene: SceneConfig = Field(default_factory=IndoorSceneConfig)
     robot: RobotConfig = Field(default_factory=WheeledRobotConfig)
@@ -794,6 +871,14 @@ class ExperimentConfig(Section):
                 "perturb.mass_scale applies to wheeled and uav bodies; the multibody quadruped has "
                 "robot.multibody.mass_scale, the template and the car have no mass"
             )
+        return self
+
+    @model_validator(mode="after")
+    def _stop_margin(self) -> ExperimentConfig:
+        margin = getattr(self.policy, "stop_margin", None)
+        radius = getattr(self.task, "success_radius", None)
+        if margin is not None and radius is not None and margin >= radius:
+            raise ValueError(f"policy.stop_margin ({margin}) must be smaller than task.success_radius ({radius})")
         return self
 
     @model_validator(mode="after")

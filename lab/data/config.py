@@ -11,11 +11,13 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
+
+from lab.config.strict import Strict
 
 
-class _Section(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+class _Section(Strict):
+    """Strict (lab.config.strict): unknown keys, non-finite numbers and booleans as numbers are errors."""
 
 
 class RigRandomization(_Section):

@@ -101,8 +101,9 @@ class VoxelGrid:
         return self.free.shape  # type: ignore[return-value]
 
     def to_voxel(self, xyz: np.ndarray) -> np.ndarray:
-        """World points ``(..., 3)`` [m] to voxels ``(..., 3)`` as ``(iz, iy, ix)``, clipped to the grid."""
-        xyz = np.asarray(xyz, dtype=float)
+        """World points ``(..., 3)`` [m] to voxels ``(..., 3)`` as ``(iz, iy, ix)``, clipped to the grid (a
+        non-finite coordinate maps to the grid's first voxel on that axis, never to an invalid index)."""
+        xyz = np.nan_to_num(np.asarray(xyz, dtype=float), nan=-1.0, posinf=-1.0, neginf=-1.0)
         nz, ny, nx = self.shape
         ix = np.clip(np.floor((xyz[..., 0] - self.origin[0]) / self.cell), 0, nx - 1)
         iy = np.clip(np.floor((xyz[..., 1] - self.origin[1]) / self.cell), 0, ny - 1)

@@ -26,6 +26,7 @@ executed pose at each observation time. ``python -m lab.policies.replay EPISODE.
 from __future__ import annotations
 
 import argparse
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -71,12 +72,41 @@ def write_replay(path: str | Path, rec: Recording) -> Path:
     return path
 
 
+MAX_REPLAY_BYTES = 64 * 2**20  # a replay of an hour at 2 Hz is ~0.3 MB: anything this large is not one
+
+
 def read_replay(path: str | Path) -> Recording:
-    """Read a replay file."""
-    with np.load(path) as z:
-        return Recording(
-            z["plans"], z["t"], tuple(bool(v) for v in z["valid"]), Family(str(z["family"])), str(z["source"])
-        )
+    """Read a replay file.
+
+    Raises:
+        ValueError: one line saying why ``path`` is not a replay file (not an ``.npz``, arrays missing or of
+            the wrong shape, non-finite plans or times, times not increasing, an unknown family).
+    """
+    path = Path(path)
+    if path.stat().st_size > MAX_REPLAY_BYTES:
+        raise ValueError(f"{path.name}: {path.stat().st_size} bytes is too large for a replay file")
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            arrays = {k: z[k] for k in ("plans", "t", "valid", "family", "source") if k in z.files}
+    except (OSError, EOFError, ValueError, zipfile.BadZipFile, KeyError, TypeError) as exc:
+        raise ValueError(f"{path.name}: not a replay file (not an .npz of arrays: {type(exc).__name__})") from None
+    missing = [k for k in ("plans", "t", "valid", "family") if k not in arrays]
+    if missing:
+        raise ValueError(f"{path.name}: not a replay file (no {missing[0]!r} array)")
+    try:
+        plans, t = np.asarray(arrays["plans"], dtype=float), np.asarray(arrays["t"], dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{path.name}: plans and t must be numeric arrays") from None
+    valid, family, source = arrays["valid"], str(arrays["family"]), str(arrays.get("source", ""))
+    if t.ndim != 1 or valid.shape != (4,):
+        raise ValueError(f"{path.name}: not a replay file (t must be (K,), valid (4,))")
+    if not (np.isfinite(plans).all() and np.isfinite(t).all()):
+        raise ValueError(f"{path.name}: plans and times must be finite")
+    if len(t) > 1 and not (np.diff(t) > 0).all():
+        raise ValueError(f"{path.name}: plan times must increase")
+    if family not in {f.value for f in Family}:
+        raise ValueError(f"{path.name}: unknown family {family[:40]!r}")
+    return Recording(plans, t, tuple(bool(v) for v in valid), Family(family), source)
 
 
 def recording_from_episode(npz: str | Path, family: Family | str | None = None) -> Recording:

@@ -58,15 +58,62 @@ COLUMNS = (
 )
 
 
+class ResultsDatabaseError(RuntimeError):
+    """A results file that is not a usable results database; the message is one line with the path and what to
+    do. Nothing is written to such a file, so the rows it may still hold are never overwritten."""
+
+
 class ResultsStore:
-    """SQLite store of episode results at ``path`` (created, or migrated to the current schema, on open)."""
+    """SQLite store of episode results at ``path`` (created, or migrated to the current schema, on open).
+
+    Raises:
+        ResultsDatabaseError: ``path`` is not an SQLite database (garbage, flipped bytes), is one without the
+            results table's columns, or is an empty file beside episode files it should describe.
+    """
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._db = sqlite3.connect(self.path)
-        self._db.execute("PRAGMA journal_mode=WAL")
-        self._migrate()
+        self._refuse_truncated()
+        try:
+            self._db = sqlite3.connect(self.path)
+        except sqlite3.Error as exc:
+            raise ResultsDatabaseError(f"{self.path}: cannot open the results database ({exc})") from None
+        try:
+            # quick_check reads every page: flipped bytes inside a table fail here, not halfway through a run
+            check = self._db.execute("PRAGMA quick_check").fetchone()
+            if check is None or check[0] != "ok":
+                raise sqlite3.DatabaseError(str(check[0] if check else "no answer")[:80])
+            self._db.execute("PRAGMA journal_mode=WAL")
+            self._migrate()
+            self._check_columns()
+        except sqlite3.Error as exc:
+            self._db.close()
+            raise ResultsDatabaseError(
+                f"{self.path}: not a usable results database ({str(exc)[:80]}); move it aside to start over, or "
+                "restore it from a copy"
+            ) from None
+
+    def _refuse_truncated(self) -> None:
+        """An empty ``results.db`` beside episode files is a truncated store, not a new one: opening it would
+        silently run every episode again over the files of the lost rows."""
+        if not self.path.is_file() or self.path.stat().st_size:
+            return
+        wal = self.path.with_name(self.path.name + "-wal")
+        if wal.is_file() and wal.stat().st_size:
+            return  # the rows are in the write-ahead log; SQLite recovers them on open
+        episodes = self.path.parent / "episodes"
+        if episodes.is_dir() and any(episodes.iterdir()):
+            raise ResultsDatabaseError(
+                f"{self.path}: the results database is empty (0 bytes) but {episodes} holds episode files; restore "
+                "it from a copy, or delete the run directory to run every episode again"
+            )
+
+    def _check_columns(self) -> None:
+        cols = {r[1] for r in self._db.execute("PRAGMA table_info(episodes)")}
+        missing = [c.strip() for c in COLUMNS.split(",") if c.strip() not in cols]
+        if missing:
+            raise sqlite3.DatabaseError(f"table episodes lacks column {missing[0]}")
 
     def _migrate(self) -> None:
         version = self._db.execute("PRAGMA user_version").fetchone()[0]

@@ -212,6 +212,12 @@ def _run(
         robot.advance(dt)
         scene.step_world(state.t + dt)
         state = robot.state()
+        if not _finite(state):
+            # The physics diverged (a non-finite wind, a blown-up contact): nothing downstream can judge a NaN
+            # pose, so the episode ends here on its last finite state, with the body's own verdict if it has one.
+            failure = robot.failure() if hasattr(robot, "failure") else None
+            rec.outcome, rec.reason = failure or (Outcome.CRASHED, f"non-finite body state at t = {state.t:.2f} s")
+            break
         seen = perturb.sense(state)
         task.update(state)
         touching = scene.in_collision(robot.body_id)
@@ -254,6 +260,12 @@ def _run(
     rec.arrays.update(planner.log.arrays())
     rec.scene_info = _scene_info(scene, task)
     return rec
+
+
+def _finite(state: RobotState) -> bool:
+    """True when the state's time, pose and velocity are all finite numbers."""
+    values = (state.t, *state.pose.as_array(), *state.velocity, state.yaw_rate)
+    return all(math.isfinite(float(v)) for v in values)
 
 
 def _stop_verdict(task: Any, state: RobotState) -> tuple[Outcome, str]:

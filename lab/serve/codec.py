@@ -9,6 +9,7 @@ from __future__ import annotations
 import base64
 import binascii
 import io
+import warnings
 from typing import Literal
 
 import numpy as np
@@ -60,7 +61,12 @@ def decode(data: bytes, encoding: Encoding, max_pixels: int) -> np.ndarray:
     from PIL import Image, UnidentifiedImageError
 
     try:
-        img = Image.open(io.BytesIO(data), formats=[_PIL_FORMAT[encoding]])
+        with warnings.catch_warnings():  # the size is judged below against max_pixels, not Pillow's own limit
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+            img = Image.open(io.BytesIO(data), formats=[_PIL_FORMAT[encoding]])
+    except Image.DecompressionBombError:
+        # Pillow refuses a header declaring over twice its MAX_IMAGE_PIXELS before reading any pixel
+        raise ImageTooLargeError(f"image header declares more pixels than Pillow opens, over {max_pixels}") from None
     except (UnidentifiedImageError, OSError, ValueError) as exc:
         raise ImageError(f"not a valid {encoding} image ({type(exc).__name__})") from None
     w, h = img.size

@@ -18,11 +18,13 @@ import math
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
+
+from lab.config.strict import Strict
 
 
-class _Section(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+class _Section(Strict):
+    """Strict (lab.config.strict): unknown keys, non-finite numbers and booleans as numbers are errors."""
 
 
 class EvalTask(_Section):

@@ -19,7 +19,7 @@ MALFORMED = [
     ("name: x\nscene: {type: indoor\n", "invalid YAML (line"),
     ("name: x\nrobot: {type: wheeled, mas: 3}\n", "robot.mas: unknown key"),
     ("episodes: many\n", "episodes: input should be a valid integer"),
-    ("robot: {type: wheeled, mass: -1}\n", "robot.mass: must be > 0"),
+    ("robot: {type: wheeled, mass: -1}\n", "robot.mass: must be >= 0.5"),
     ("scene: {type: castle}\n", "scene.type: unknown scene type 'castle'"),
     ("policy: {type: oracle_gpt}\n", "policy.type: unknown policy type 'oracle_gpt'"),
     ("task: {type: object_goal, success_radius: 0}\n", "task.success_radius: must be > 0"),

@@ -37,6 +37,27 @@ def test_too_many_pixels_is_refused_from_the_header():
         codec.decode(big, "png", max_pixels=2048 * 2048)
 
 
+def png_header_only(width: int, height: int) -> bytes:
+    """A PNG whose header declares ``width`` x ``height`` and which holds no pixel data at all."""
+    import struct
+    import zlib
+
+    def chunk(kind: bytes, body: bytes) -> bytes:
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IEND", b"")
+
+
+def test_a_header_past_pillows_own_bomb_limit_is_too_large_not_a_crash():
+    # 20000 x 20000 = 4e8 pixels: Pillow itself raises DecompressionBombError on open (over 2 x 89.5 Mpx)
+    with pytest.raises(codec.ImageTooLargeError, match="more pixels"):
+        codec.decode(png_header_only(20000, 20000), "png", max_pixels=2048 * 2048)
+    # between Pillow's warning and error limits (1e8 px) the lab's own limit answers, with the count
+    with pytest.raises(codec.ImageTooLargeError, match="100000000 pixels"):
+        codec.decode(png_header_only(10000, 10000), "png", max_pixels=2048 * 2048)
+
+
 def test_undecodable_bytes_are_image_errors():
     jpeg = codec.encode(_image(), "jpeg")
     with pytest.raises(codec.ImageError):

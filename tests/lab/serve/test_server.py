@@ -95,6 +95,15 @@ def test_too_many_pixels_is_413_and_too_many_cameras_422(http):
     assert r.status_code == 422 and r.json()["detail"] == "cameras: 5 given, at most 4"
 
 
+def test_a_decompression_bomb_header_is_413(http):
+    from tests.lab.serve.test_codec import png_header_only
+
+    bomb = {"phi": 0.0, "image": {"format": "png", "data": codec.to_base64(png_header_only(20000, 20000))}}
+    r = http.post("/v1/act", json=_act(cameras=[bomb]), headers=AUTH)
+    assert r.status_code == 413 and r.json()["code"] == "too_large"
+    assert r.json()["detail"].startswith("cameras.0.image:")
+
+
 @pytest.mark.parametrize(
     ("body", "where"),
     [
