@@ -9,7 +9,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from lab.config import ConfigError, dump_resolved, load_experiment, load_raw
+from lab.config import ConfigError, load_experiment, load_raw
 from lab.data import cli as collect_cli
 from lab.report import cli as report_cli
 from lab.results.store import ResultsDatabaseError
@@ -26,7 +26,7 @@ def _parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
 
     def add_config_args(p: argparse.ArgumentParser) -> None:
-        p.add_argument("file", help="experiment YAML")
+        p.add_argument("file", help="YAML file (validate: any lab file; run: an experiment or a sweep)")
         sweep_cli.add_override_arg(p, "robot.mass=8")
 
     run = sub.add_parser("run", help="run an experiment (resumes a finished part)")
@@ -36,7 +36,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--video", action="store_true", help="shorthand for --set output.video=true")
     run.add_argument("--quiet", action="store_true", help="no progress bar or table")
 
-    val = sub.add_parser("validate", help="check an experiment file without running it")
+    val = sub.add_parser(
+        "validate", help="check a file without running it: experiment, sweep, study, collection, training, evaluation"
+    )
     add_config_args(val)
     val.add_argument("--print", dest="show", action="store_true", help="print the resolved config")
 
@@ -71,13 +73,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SystemExit as exc:  # argparse already printed its one-line usage error
         return int(exc.code or 0)
     try:
-        if args.command == "validate":
-            raw = load_raw(args.file, args.overrides)
-            if "sweep" in raw:  # a sweep file: every cell must validate
-                print(sweep_cli.validate_raw(raw, args.file, args.show))
-                return 0
-            cfg = load_experiment(args.file, args.overrides)
-            print(dump_resolved(cfg) if args.show else f"{args.file}: ok ({cfg.episodes} episodes)")
+        if args.command == "validate":  # any lab file: experiment, sweep, study, collection, training, evaluation
+            from lab.config.files import validate_file
+
+            print(validate_file(args.file, args.overrides, args.show))
             return 0
         if args.command == "run":
             overrides = list(args.overrides)

@@ -16,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from lab.data.config import CollectConfig
+from lab.config import ExperimentConfig
+from lab.data.config import CollectConfig, SourceConfig
 from lab.data.shards import DatasetWriter, EpisodeData, encode_image
 
 _FAMILY_OF_ROBOT = {"uav": "uav", "car": "car"}  # every other body plans in the indoor family
@@ -38,21 +39,34 @@ def episode_rng(seed: int, key: str) -> np.random.Generator:
     return np.random.default_rng([seed, *key.encode()])
 
 
+def source_experiment(src: SourceConfig, base_dir: Path) -> tuple[Path, ExperimentConfig]:
+    """A source's experiment file (relative paths: to the collection file's directory ``base_dir``) and its
+    validated config with the source's overrides and seed.
+
+    Raises:
+        ConfigError: the experiment does not validate, or its policy is not the expert.
+    """
+    from lab.config import ConfigError, load_experiment
+
+    path = Path(src.experiment)
+    if not path.is_absolute() and not path.is_file():
+        path = base_dir / path
+    try:
+        exp = load_experiment(path, [*src.overrides, f"seed={src.seed}"])
+    except ConfigError as exc:
+        raise ConfigError(f"sources.{src.name}: {exc}") from None
+    if exp.policy.type != "expert":
+        raise ConfigError(f"sources.{src.name}: {path} drives policy {exp.policy.type!r}; demonstrations need expert")
+    return path, exp
+
+
 def plan_jobs(cfg: CollectConfig, base_dir: Path, skip: set[str]) -> list[EpisodeJob]:
     """Every episode of every source not in ``skip``, with its experiment resolved and rig drawn."""
-    from lab.config import ConfigError, load_experiment
     from lab.data.rigs import random_rig
 
     jobs = []
     for src in cfg.sources:
-        path = Path(src.experiment)
-        if not path.is_absolute() and not path.is_file():
-            path = base_dir / path
-        exp = load_experiment(path, [*src.overrides, f"seed={src.seed}"])
-        if exp.policy.type != "expert":
-            raise ConfigError(
-                f"sources.{src.name}: {path} drives policy {exp.policy.type!r}; demonstrations need expert"
-            )
+        _, exp = source_experiment(src, base_dir)
         family = _FAMILY_OF_ROBOT.get(exp.robot.type, "indoor")
         rig_spec = src.rig or cfg.rig
         for i in range(src.episodes):

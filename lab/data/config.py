@@ -123,7 +123,7 @@ class SourceConfig(_Section):
     name: str = Field(..., min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
     experiment: str
     episodes: int = Field(..., ge=1, le=100000)
-    seed: int = Field(1000, ge=0)
+    seed: int = Field(1000, ge=0, le=2**32 - 1)
     overrides: list[str] = Field(default_factory=list)
     rig: RigRandomization | None = None
 
@@ -149,7 +149,7 @@ class CollectConfig(_Section):
 
     name: str = Field("demos", min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
     out: str = "data/demos"
-    seed: int = Field(0, ge=0)
+    seed: int = Field(0, ge=0, le=2**32 - 1)
     sources: list[SourceConfig] = Field(..., min_length=1)
     rig: RigRandomization = Field(default_factory=RigRandomization)
     noise: PlanNoise = Field(default_factory=PlanNoise)

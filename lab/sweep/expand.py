@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from lab.config import ConfigError, ExperimentConfig, set_path, validate
+from lab.config.loader import clip
 
 ZIP_KEY = "zip"
 
@@ -157,7 +158,7 @@ def cell_config(raw: dict[str, Any], cell: Cell) -> ExperimentConfig:
             set_path(tree, path, copy.deepcopy(value))
         return validate(tree)
     except ConfigError as exc:
-        raise ConfigError(f"sweep cell {cell.index} ({cell.label}): {exc}") from None
+        raise ConfigError(f"sweep cell {cell.index} ({clip(cell.label, 60)}): {exc}") from None
 
 
 def cell_configs(raw: dict[str, Any], cells: list[Cell] | None = None) -> list[ExperimentConfig]:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, model_validator
 
@@ -25,7 +25,7 @@ class ModelSection(_Section):
     """
 
     preset: Literal["tiny", "paper"] = "tiny"
-    init_seed: int = Field(0, ge=0)
+    init_seed: int = Field(0, ge=0, le=2**32 - 1)
     checkpoint: str | None = None
     overrides: dict[str, Any] = Field(default_factory=dict)
 
@@ -61,25 +61,25 @@ class TrainConfig(_Section):
     data: list[str] = Field(..., min_length=1)
     out: str = "runs/train/navfom"
     model: ModelSection = Field(default_factory=ModelSection)
-    seed: int = Field(0, ge=0)
+    seed: int = Field(0, ge=0, le=2**32 - 1)
     steps: int = Field(1000, ge=1, le=10_000_000)
     batch_size: int = Field(16, ge=1, le=4096)
     micro_batches: int = Field(4, ge=1, le=64)
     qa_fraction: float = Field(0.125, ge=0, lt=1)
     lr: float = Field(5e-4, gt=0, le=1)
     min_lr_ratio: float = Field(0.1, ge=0, le=1)
-    warmup_steps: int = Field(100, ge=0)
-    weight_decay: float = Field(0.01, ge=0)
-    betas: tuple[float, float] = (0.9, 0.95)
-    grad_clip: float = Field(1.0, gt=0)
+    warmup_steps: int = Field(100, ge=0, le=10_000_000)
+    weight_decay: float = Field(0.01, ge=0, le=10.0)
+    betas: tuple[Annotated[float, Field(ge=0, lt=1)], Annotated[float, Field(ge=0, lt=1)]] = (0.9, 0.95)
+    grad_clip: float = Field(1.0, gt=0, le=1e6)
     budget: int = Field(1024, ge=66, le=1_000_000)
     max_cameras: int | None = Field(None, ge=1, le=8)
     feature_cache: Literal["auto", "off"] = "auto"
     val_fraction: float = Field(0.05, ge=0, lt=1)
-    log_every: int = Field(10, ge=1)
-    val_every: int = Field(250, ge=1)
-    ckpt_every: int = Field(250, ge=1)
-    keep_checkpoints: int = Field(2, ge=1)
+    log_every: int = Field(10, ge=1, le=10_000_000)
+    val_every: int = Field(250, ge=1, le=10_000_000)
+    ckpt_every: int = Field(250, ge=1, le=10_000_000)
+    keep_checkpoints: int = Field(2, ge=1, le=1000)
     threads: int | None = Field(None, ge=1, le=256)
     bf16: bool = False
 

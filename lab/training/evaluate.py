@@ -32,7 +32,7 @@ class EvalTask(_Section):
 
     name: str = Field(..., pattern=r"^[A-Za-z0-9_.-]+$")
     experiment: str
-    episodes: int | None = Field(None, ge=1, description="null: the evaluation's episodes")
+    episodes: int | None = Field(None, ge=1, le=100_000, description="null: the evaluation's episodes")
 
 
 class EvalConfig(_Section):
@@ -55,9 +55,9 @@ class EvalConfig(_Section):
     """
 
     name: str = Field("eval", pattern=r"^[A-Za-z0-9_.-]+$")
-    seed: int = Field(7, ge=0)
-    episodes: int = Field(20, ge=1)
-    quick_episodes: int = Field(2, ge=1)
+    seed: int = Field(7, ge=0, le=2**32 - 1)
+    episodes: int = Field(20, ge=1, le=100_000)
+    quick_episodes: int = Field(2, ge=1, le=100_000)
     out: str = "runs/eval"
     data: list[str] = Field(default_factory=list)
     collections: list[str] = Field(default_factory=list)
@@ -73,7 +73,8 @@ def load_eval_config(path: str | Path, overrides: list[str] | tuple[str, ...] = 
     return load_yaml_model(path, EvalConfig, "evaluation", overrides), Path(path).parent
 
 
-def _resolve(base: Path, p: str) -> Path:
+def resolve_path(base: Path, p: str) -> Path:
+    """``p`` as given when absolute or present, else relative to the evaluation file's directory ``base``."""
     q = Path(p)
     return q if q.is_absolute() or q.exists() else base / q
 
@@ -122,7 +123,7 @@ def held_out_check(cfg: EvalConfig, base: Path, eval_seeds: set[int], collected:
             a bad file fails it at once).
     """
     seeds = set(collected)
-    roots = {d: _resolve(base, d) for d in cfg.data}
+    roots = {d: resolve_path(base, d) for d in cfg.data}
     present = [r for r in roots.values() if (r / "dataset.json").is_file()]
     seeds |= training_seeds(present)
     checked = []
@@ -170,11 +171,11 @@ def evaluate(
     out = Path(cfg.out) / (cfg.name + ("-quick" if quick else ""))
     out.mkdir(parents=True, exist_ok=True)
     names = [(p, r) for p in cfg.policies for r in cfg.rigs]
-    collected = collection_seeds([_resolve(base, c) for c in cfg.collections])
+    collected = collection_seeds([resolve_path(base, c) for c in cfg.collections])
     table: list[dict[str, Any]] = []
     eval_seeds: set[int] = set()
     for task in cfg.tasks:
-        raw = read_yaml_mapping(_resolve(base, task.experiment))
+        raw = read_yaml_mapping(resolve_path(base, task.experiment))
         raw["seed"] = cfg.seed
         raw["episodes"] = cfg.quick_episodes if quick else (task.episodes or cfg.episodes)
         raw.setdefault("output", {})["dir"] = str(out / "runs")
