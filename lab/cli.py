@@ -10,6 +10,7 @@ import sys
 from collections.abc import Sequence
 
 from lab.config import ConfigError, load_experiment, load_raw
+from lab.config.loader import clip, clip_path
 from lab.data import cli as collect_cli
 from lab.report import cli as report_cli
 from lab.results.store import ResultsDatabaseError
@@ -54,7 +55,7 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("name", choices=["timing", "loop", "policy", "track", "template-fit", "serve", "sweep", "train"])
     bench.add_argument(
         "--n",
-        type=int,
+        type=_positive_int,
         default=None,
         help="problem count (timing: plans; loop: episodes; track: random plans; serve: requests)",
     )
@@ -63,6 +64,14 @@ def _parser() -> argparse.ArgumentParser:
         "--robot", choices=["uav", "wheeled", "quadruped", "car"], default="uav", help="body of `bench track`"
     )
     return parser
+
+
+def _positive_int(text: str) -> int:
+    """argparse type: a whole number >= 1 (argparse turns the ValueError into its one usage line)."""
+    value = int(text)
+    if value < 1:
+        raise ValueError(text)
+    return value
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -122,9 +131,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ResultsDatabaseError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1
-    except OSError as exc:  # e.g. an output directory that cannot be written
-        print(f"error: {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
-        return 1
+    except OSError as exc:  # e.g. an output directory that cannot be written, a path too long for the system
+        print(f"error: {clip_path(str(exc.filename or ''))}: {clip(str(exc.strerror or exc))}", file=sys.stderr)
+        return EXIT_USAGE if args.command == "validate" else 1  # validate writes nothing: a bad path is bad input
     except KeyboardInterrupt:
         print("interrupted: finished episodes are saved; run the same command again to resume", file=sys.stderr)
         return 130

@@ -12,7 +12,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from lab.config.loader import ConfigError, clip, load_raw, read_yaml_mapping
+from lab.config.loader import ConfigError, clip_path, load_raw, read_yaml_mapping
 
 
 def file_kind(raw: dict[str, Any]) -> str:
@@ -87,5 +87,5 @@ def _evaluation(path: str | Path, overrides: list[str] | tuple[str, ...]) -> str
                 cell_config(raw, cell)
                 n += 1
         except ConfigError as exc:
-            raise ConfigError(f"{clip(str(path))}: tasks.{task.name}: {exc}") from None
+            raise ConfigError(f"{clip_path(path)}: tasks.{task.name}: {exc}") from None
     return f"{path}: ok (evaluation: {len(cfg.tasks)} tasks x {len(cfg.policies)} policies x {len(cfg.rigs)} rigs)"

@@ -31,7 +31,7 @@ def load_experiment(path: str | Path, overrides: list[str] | tuple[str, ...] = (
     raw = load_raw(path, overrides)
     if "sweep" in raw:
         raise ConfigError(
-            f"{clip(str(path))}: sweep: a sweep file holds many configs; run it with `navlab sweep` (lab.sweep)"
+            f"{clip_path(path)}: sweep: a sweep file holds many configs; run it with `navlab sweep` (lab.sweep)"
         )
     return validate(raw)
 
@@ -56,19 +56,19 @@ def read_yaml_mapping(path: str | Path, what: str = "experiment") -> dict[str, A
     """
     path = Path(path)
     if not path.is_file():
-        raise ConfigError(f"{clip(str(path))}: no such {what} file")
+        raise ConfigError(f"{clip_path(path)}: no such {what} file")
     if path.stat().st_size > MAX_FILE_BYTES:
-        raise ConfigError(f"{clip(str(path))}: {path.stat().st_size} bytes is too large for a {what} file")
+        raise ConfigError(f"{clip_path(path)}: {path.stat().st_size} bytes is too large for a {what} file")
     try:
         raw = parse_yaml(path.read_text())
     except ConfigError as exc:
-        raise ConfigError(f"{clip(str(path))}: {exc}") from None
+        raise ConfigError(f"{clip_path(path)}: {exc}") from None
     except UnicodeDecodeError:
-        raise ConfigError(f"{clip(str(path))}: not a text file") from None
+        raise ConfigError(f"{clip_path(path)}: not a text file") from None
     if raw is None:
         raw = {}
     if not isinstance(raw, dict):
-        raise ConfigError(f"{clip(str(path))}: the top level must be a mapping, got {type(raw).__name__}")
+        raise ConfigError(f"{clip_path(path)}: the top level must be a mapping, got {type(raw).__name__}")
     return raw
 
 
@@ -83,6 +83,12 @@ MAX_TEXT = 80  # characters of an offending value or path quoted in an error lin
 def clip(text: str, limit: int = MAX_TEXT) -> str:
     """``text`` cut to ``limit`` characters with an ellipsis: errors never quote a whole offending value."""
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def clip_path(path: str | Path, limit: int = MAX_TEXT) -> str:
+    """A path cut to ``limit`` characters from the front, so the file's own name stays readable."""
+    text = str(path)
+    return text if len(text) <= limit else "..." + text[-(limit - 3) :]
 
 
 def short_repr(value: Any) -> str:

@@ -1,7 +1,8 @@
 """Driving metrics: nuScenes-style open-loop L2 and collision rates, and a PDM-style closed-loop score.
 
 Boxes are rows ``(x, y, heading, length, width)`` [m, rad] of a vehicle's centre; trajectories are sampled at
-common instants. Definitions (NAVSIM v1.1 / nuPlan, adapted to an episode that is actually driven):
+common instants. Definitions (NAVSIM v1.1's PDM scorer and nuPlan's metrics, adapted to an episode that is
+actually driven):
 
 * NC (no at-fault collision): 1 without collisions; 0 for a collision with a vehicle the ego is at fault for,
   0.5 when the ego only hit static objects. Not at fault: the ego at standstill, or hit from behind (the other
@@ -9,11 +10,34 @@ common instants. Definitions (NAVSIM v1.1 / nuPlan, adapted to an episode that i
 * DAC (drivable-area compliance): 0 when any corner of the ego box leaves the drivable area at any instant.
 * TTC: 0 when, at some instant with the ego moving, the ego box and an agent ahead of it, both projected at
   constant velocity 0, 0.3, 0.6 or 0.9 s into the future, overlap.
-* C (comfort): 1 when every instant is within nuPlan's bounds (``COMFORT_LIMITS``), derivatives from a
-  Savitzky-Golay filter as in nuPlan.
-* EP (ego progress): per window, the ego's progress along the route over the window divided by the expert's
-  planned progress over it (1 when the expert plans under 5 m), clipped to [0, 1], averaged over windows.
+* C (comfort): 1 when every value of every quantity of ``COMFORT_LIMITS`` lies strictly inside its bounds (a
+  value at a bound is not comfortable), as nuPlan extracts them: Savitzky-Golay derivatives and smoothing,
+  rounded to 1e-8; the jerk is the time derivative of the (smoothed) acceleration magnitude, not the size of a
+  jerk vector (steady cornering at 10 m/s and 0.3 rad/s: jerk 0, where the world-frame jerk vector is 0.9 m/s^3).
+* EP (ego progress): per window, the ego's progress along the route weighted by the multiplicative metrics,
+  ``NC * DAC * progress``, over the larger of that and the expert's planned progress; 1 where both are at most
+  5 m (0 if ``NC * DAC`` is 0); averaged over windows. NC 0.5 and 8 of 10 m: EP 0.4, PDMS 0.375 (TTC = C = 1);
+  NAVSIM v1.1 has no other multiplier (its driving-direction compliance is a weighted metric of weight 0).
 * ``PDMS = NC * DAC * (5 TTC + 5 EP + 2 C) / 12``.
+
+Departures kept on purpose, because the lab scores a whole closed-loop episode instead of NAVSIM's 4 s open-loop
+proposal simulated next to PDM-Closed's:
+
+* EP's reference is the expert's plan (IDM + MOBIL) at the window's start, taken as compliant (multiplier 1);
+  NAVSIM normalises by the best weighted progress of all proposals, PDM-Closed's weighted by its own NC * DAC.
+  A clean 8 m against a 10 m reference that would itself collide (NC 0.5): NAVSIM 8 / max(5, 8) = 1, lab 0.8.
+* EP averages windows of ``progress_window`` s (one NAVSIM-like proposal each) and weights every window by the
+  episode's NC * DAC, so a collision lowers the progress of windows before it too: 8 and 10 m of 10 and 10 m
+  with NC 0.5 from the second window give EP 0.45 (PDMS 0.385 at TTC = C = 1), against 0.65 (PDMS 0.427) were
+  only that window weighted.
+* Comfort runs over the episode with nuPlan's fixed windows (``DERIVATIVE_WINDOW``, ``ACCELERATION_WINDOW``,
+  ``JERK_WINDOW``), where NAVSIM fits its accelerations and jerks over the whole 41-sample proposal: a 1 s brake
+  at -4.5 m/s^2 in 4 s at 10 Hz peaks at -4.61 m/s^2 here (C 0) and at -2.39 m/s^2 under one 41-sample fit
+  (comfortable).
+* The log has no acceleration state, so the body-frame acceleration is derived from speed and heading
+  (``dv/dt`` along, ``v * yaw rate`` across); NAVSIM's and nuPlan's motion models set the lateral component to
+  0. Entering a curve, 10 m/s with the yaw rate ramping from 0 to 0.3 rad/s in 1 s: jerk 2.48 m/s^3 here, 0
+  with the lateral acceleration left out.
 """
 
 from __future__ import annotations
@@ -30,11 +54,14 @@ STOPPED_SPEED = 5e-2  # [m/s] an ego slower than this is at standstill
 COMFORT_LIMITS: dict[str, tuple[float, float]] = {
     "lon_acceleration": (-4.05, 2.40),  # [m/s^2]
     "lat_acceleration": (-4.89, 4.89),  # [m/s^2]
-    "jerk": (-8.37, 8.37),  # [m/s^3] magnitude of the jerk vector
+    "jerk": (-8.37, 8.37),  # [m/s^3] time derivative of the acceleration's magnitude
     "lon_jerk": (-4.13, 4.13),  # [m/s^3]
     "yaw_rate": (-0.95, 0.95),  # [rad/s]
     "yaw_acceleration": (-1.93, 1.93),  # [rad/s^2]
 }
+# nuPlan's Savitzky-Golay windows [samples]: derivatives of the heading (its yaw-rate extractor keeps the 5-sample
+# default; order 2, 3 for yaw acceleration) and here of the speed, acceleration smoothing, jerk (order 2)
+DERIVATIVE_WINDOW, ACCELERATION_WINDOW, JERK_WINDOW = 5, 8, 15
 OPEN_LOOP_HORIZONS = (1.0, 2.0, 3.0)  # [s] nuScenes planning: L2 and collision at 1, 2, 3 s
 
 
@@ -142,57 +169,77 @@ def time_to_collision(
     return 1.0
 
 
-def _savgol(x: np.ndarray, dt: float, deriv: int) -> np.ndarray:
-    """Savitzky-Golay derivative of ``x`` sampled every ``dt`` [s] (window of up to 15 samples, order 2)."""
+def _savgol(x: np.ndarray, dt: float, window: int, order: int, deriv: int = 0) -> np.ndarray:
+    """Savitzky-Golay smoothing (``deriv`` 0) or derivative of ``x`` sampled every ``dt`` [s]: a polynomial of
+    ``order`` fitted over ``window`` samples, both cut to what a short series allows (scipy's default edges)."""
     from scipy.signal import savgol_filter
 
-    n = len(x)
-    window = min(15, n if n % 2 else n - 1)
-    if window < 3:
+    x = np.asarray(x, dtype=float)
+    window = min(window, len(x))
+    order = min(order, window - 1)
+    if order < deriv or window < 2:
         return np.zeros_like(x) if deriv else x.copy()
-    return savgol_filter(x, window, min(2, window - 1), deriv=deriv, delta=dt, mode="interp")
+    return savgol_filter(x, window, order, deriv=deriv, delta=dt)
 
 
 def comfort_signals(t: np.ndarray, heading: np.ndarray, speed: np.ndarray) -> dict[str, np.ndarray]:
-    """The quantities of ``COMFORT_LIMITS`` over a trajectory sampled at uniform times ``t`` [s]."""
-    dt = float(np.median(np.diff(t))) if len(t) > 1 else 1.0
+    """The quantities of ``COMFORT_LIMITS`` over a trajectory sampled at uniform times ``t`` [s], as nuPlan
+    extracts them (each rounded to 1e-8): yaw rate and yaw acceleration from the unwrapped heading, and the
+    speed's rate of change, over ``DERIVATIVE_WINDOW`` samples; accelerations smoothed over
+    ``ACCELERATION_WINDOW``; jerks the derivatives over ``JERK_WINDOW`` of the smoothed longitudinal
+    acceleration and of the smoothed acceleration magnitude. The body-frame acceleration the ego's state would
+    carry is derived from the log: ``dv/dt`` along, ``v * yaw rate`` across."""
+    dt = float(np.mean(np.diff(t))) if len(t) > 1 else 1.0
     yaw = np.unwrap(heading)
-    lon_acc, lon_jerk = _savgol(speed, dt, 1), _savgol(speed, dt, 2)
-    yaw_rate, yaw_acc = _savgol(yaw, dt, 1), _savgol(yaw, dt, 2)
-    lat_acc = speed * yaw_rate
-    lat_jerk = _savgol(lat_acc, dt, 1)
+    yaw_rate = _savgol(yaw, dt, DERIVATIVE_WINDOW, 2, deriv=1)
+    yaw_acc = _savgol(yaw, dt, DERIVATIVE_WINDOW, 3, deriv=2)
+    acc_x, acc_y = _savgol(speed, dt, DERIVATIVE_WINDOW, 2, deriv=1), speed * yaw_rate
+    lon_acc = np.round(_savgol(acc_x, dt, ACCELERATION_WINDOW, 2), 8)
+    lat_acc = np.round(_savgol(acc_y, dt, ACCELERATION_WINDOW, 2), 8)
+    acc_mag = np.round(_savgol(np.hypot(acc_x, acc_y), dt, ACCELERATION_WINDOW, 2), 8)
     return {
         "lon_acceleration": lon_acc,
         "lat_acceleration": lat_acc,
-        "jerk": np.hypot(lon_jerk, lat_jerk),
-        "lon_jerk": lon_jerk,
-        "yaw_rate": yaw_rate,
-        "yaw_acceleration": yaw_acc,
+        "jerk": np.round(_savgol(acc_mag, dt, JERK_WINDOW, 2, deriv=1), 8),
+        "lon_jerk": np.round(_savgol(lon_acc, dt, JERK_WINDOW, 2, deriv=1), 8),
+        "yaw_rate": np.round(yaw_rate, 8),
+        "yaw_acceleration": np.round(yaw_acc, 8),
     }
 
 
 def comfort(t: np.ndarray, heading: np.ndarray, speed: np.ndarray) -> tuple[float, dict[str, float]]:
-    """C (1 or 0) and, per quantity, its worst ratio to its bound (above 1: out of bounds)."""
+    """C and, per quantity, its worst ratio to its bound. C is 1 when every value of every quantity lies strictly
+    between its bounds (a value at a bound, ratio 1, is not comfortable), else 0."""
     signals = comfort_signals(np.asarray(t, float), np.asarray(heading, float), np.asarray(speed, float))
-    ratios = {}
+    ratios, inside = {}, True
     for name, (lo, hi) in COMFORT_LIMITS.items():
         x = signals[name]
-        ratios[name] = float(max(np.max(x) / hi if hi > 0 else 0.0, np.min(x) / lo if lo < 0 else 0.0, 0.0))
-    return float(all(r <= 1.0 for r in ratios.values())), ratios
+        inside &= bool(np.all((x > lo) & (x < hi)))
+        ratios[name] = float(max(0.0, np.max(x) / hi if hi > 0 else 0.0, np.min(x) / lo if lo < 0 else 0.0))
+    return float(inside), ratios
 
 
-def ego_progress(ego_progress_m: np.ndarray, reference_progress_m: np.ndarray) -> float:
-    """EP: mean over windows of ``clip(ego / reference, 0, 1)``, 1 where the reference is under 5 m."""
-    ego_m, ref_m = np.asarray(ego_progress_m, float), np.asarray(reference_progress_m, float)
+def ego_progress(
+    ego_progress_m: np.ndarray, reference_progress_m: np.ndarray, nc: float = 1.0, dac: float = 1.0
+) -> float:
+    """EP: mean over windows of the ego's progress weighted by the multiplicative metrics, ``NC * DAC * ego``,
+    over the larger of that and the reference's progress (raw progress below 0 counts as 0). A window whose
+    larger progress is at most ``EP_MIN_PROGRESS`` scores 1 (0 when ``NC * DAC`` is 0); so does an empty list."""
+    weight = float(nc) * float(dac)
+    unmeasured = 1.0 if weight > 0 else 0.0
+    ego_m = weight * np.clip(np.asarray(ego_progress_m, float), 0.0, None)
+    ref_m = np.clip(np.asarray(reference_progress_m, float), 0.0, None)
     if len(ego_m) == 0:
-        return 1.0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = np.where(ref_m < EP_MIN_PROGRESS, 1.0, np.clip(ego_m / ref_m, 0.0, 1.0))
+        return unmeasured
+    best = np.maximum(ego_m, ref_m)
+    measurable = best > EP_MIN_PROGRESS
+    ratio = np.full(len(ego_m), unmeasured)
+    ratio[measurable] = ego_m[measurable] / best[measurable]
     return float(np.mean(ratio))
 
 
 def pdms(nc: float, dac: float, ttc: float, ep: float, c: float) -> float:
-    """``NC * DAC * (5 TTC + 5 EP + 2 C) / 12``."""
+    """``NC * DAC * (5 TTC + 5 EP + 2 C) / 12``; ``ep`` as :func:`ego_progress` gives it with the same NC, DAC."""
     return nc * dac * (5.0 * ttc + 5.0 * ep + 2.0 * c) / 12.0
 
 

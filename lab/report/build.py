@@ -2,18 +2,20 @@
 
 Sections, in order: per-cell task and execution tables, outcome counts, per-body comparison (when the body
 varies), one figure of metrics against each swept variable, trajectories over maps, tracking error against
-time, then any ``extra`` blocks a study adds.
+time, then any ``extra`` blocks a study adds, then the warnings reading the run gave (a config or episode file
+the report had to do without, a figure it could not draw), which also go to ``warn`` (default: stderr).
 """
 
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Callable
 from pathlib import Path
 
 from lab.report import figures
 from lab.report.document import Block, Figure, Heading, Report, Table, Text, to_html, to_markdown
-from lab.report.load import CellData, RunData, load_run
-from lab.report.stats import format_interval, interval
+from lab.report.load import CellData, RunData, Warn, load_run, warn_stderr
+from lab.report.stats import BOOTSTRAP_RESAMPLES, MIN_EPISODES_FOR_INTERVAL, format_interval, interval
 
 # (metric key, column title, scale, digits)
 TASK_METRICS = (
@@ -41,9 +43,25 @@ PLOT_METRICS = [
     ("collisions", "collisions", 1.0),
 ]
 CI_NOTE = (
-    "mean [95% CI] over episodes: Wilson score interval for rates (SR, OS, CR), Student-t interval of the mean "
-    "otherwise; a single episode shows the mean alone"
+    "mean [95% CI] over episodes: Wilson score interval for rates (SR, OS, CR); for metrics with a bounded range "
+    "(SPL, nDTW, PDMS in [0, 1]; errors, lengths, times, counts >= 0) a seeded percentile bootstrap of the mean "
+    f"({BOOTSTRAP_RESAMPLES} resamples), which stays inside the range; Student-t for unbounded metrics; fewer "
+    f"than {MIN_EPISODES_FOR_INTERVAL} episodes show the mean alone"
 )
+# what a figure function may raise on odd data (a label matplotlib cannot typeset, an odd array): the figure
+# is left out with a warning rather than the whole report lost
+FIGURE_ERRORS = (ValueError, TypeError, IndexError, KeyError, ArithmeticError)
+
+
+def _figure(run: RunData, warn: Warn, name: str, draw: Callable[..., bytes | None], *args) -> bytes | None:
+    """``draw(*args)``, or None after a warning when it fails on the run's data."""
+    try:
+        return draw(*args)
+    except FIGURE_ERRORS as exc:
+        figures.close_all()
+        reason = (str(exc).splitlines() or [""])[0][:120]
+        warn(f"{run.run_dir}: figure {name} left out ({type(exc).__name__}: {reason})")
+        return None
 
 
 def _metric_table(cells: list[CellData], spec: tuple, caption: str, key_cols: tuple[str, ...]) -> Table | None:
@@ -67,9 +85,21 @@ def _pooled(run: RunData) -> list[CellData]:
     return list(out.values())
 
 
-def build_report(run_dir: str | Path, extra: list[Block] | None = None, title: str | None = None) -> Report:
-    """The report of ``run_dir`` (a sweep or a single run) as blocks; ``extra`` blocks are appended."""
-    run = load_run(run_dir)
+def build_report(
+    run_dir: str | Path, extra: list[Block] | None = None, title: str | None = None, warn: Warn | None = None
+) -> Report:
+    """The report of ``run_dir`` (a sweep or a single run) as blocks; ``extra`` blocks are appended.
+
+    Raises:
+        ResultsDatabaseError: ``results.db`` is not a results database (``lab.report.load.load_run``).
+        ConfigError: ``cells.json`` is not a list of cells.
+    """
+    run = load_run(run_dir, warn)
+
+    def note(message: str) -> None:
+        run.warnings.append(message)
+        (warn or warn_stderr)(message)
+
     cells = run.cells
     total = sum(len(c.rows) for c in cells)
     rep = Report(title or f"{run.name}: {'sweep' if run.is_sweep else 'run'} report")
@@ -107,30 +137,30 @@ def build_report(run_dir: str | Path, extra: list[Block] | None = None, title: s
             table = _metric_table(pooled, spec, f"cells pooled by body; {CI_NOTE}", ("body", "episodes"))
             if table is not None:
                 rep.add(table)
-        png = figures.body_bars(cells, PLOT_METRICS)
+        png = _figure(run, note, "per_body", figures.body_bars, cells, PLOT_METRICS)
         if png:
             rep.add(Figure(png, "metrics per body (cells pooled by robot.type), mean and 95% CI", "per_body"))
     if swept:
         rep.add(Heading("Metrics against each swept variable"))
         for i, path in enumerate(swept):
-            png = figures.metric_vs_variable(cells, path, PLOT_METRICS)
+            png = _figure(run, note, f"vs_{path}", figures.metric_vs_variable, cells, path, PLOT_METRICS)
             if png:
                 caption = f"metrics against {path}: mean and 95% CI, pooled over the other swept variables"
                 rep.add(Figure(png, caption, f"vs_{i}_{path}"))
     trajectory_blocks = []
-    png = figures.trajectory_grid(cells)
+    png = _figure(run, note, "trajectories", figures.trajectory_grid, cells)
     if png:
         shown = min(len(cells), figures.MAX_PANELS)
         caption = (
             f"executed (solid) and reference (dashed) paths over the occupancy map, first episode of {shown} cell(s)"
         )
         trajectory_blocks.append(Figure(png, caption, "trajectories"))
-    png = figures.trajectory_overlay(cells)
+    png = _figure(run, note, "trajectories_overlay", figures.trajectory_overlay, cells)
     if png:
         trajectory_blocks.append(Figure(png, "episode 0 of every cell on its shared map", "trajectories_overlay"))
     if trajectory_blocks:
         rep.add(Heading("Trajectories over maps"), *trajectory_blocks)
-    png = figures.tracking_error_plot(cells)
+    png = _figure(run, note, "tracking", figures.tracking_error_plot, cells)
     if png:
         rep.add(
             Heading("Tracking error against time"),
@@ -138,15 +168,21 @@ def build_report(run_dir: str | Path, extra: list[Block] | None = None, title: s
         )
     if extra:
         rep.add(*extra)
+    if run.warnings:
+        rep.add(Heading("Warnings", 3), Text("\n\n".join(run.warnings)))
     return rep
 
 
 def write_report(
-    run_dir: str | Path, out: str | Path | None = None, extra: list[Block] | None = None, title: str | None = None
+    run_dir: str | Path,
+    out: str | Path | None = None,
+    extra: list[Block] | None = None,
+    title: str | None = None,
+    warn: Warn | None = None,
 ) -> tuple[Path, Path]:
     """Write ``report.html`` (self-contained) and ``report.md`` (+ ``figures/``) to ``out`` (default: the run
-    directory); returns both paths."""
-    rep = build_report(run_dir, extra, title)
+    directory); returns both paths. Warnings go to ``warn`` (default: stderr) and the report's last section."""
+    rep = build_report(run_dir, extra, title, warn)
     out_dir = Path(out) if out else Path(run_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     html_path, md_path = out_dir / "report.html", out_dir / "report.md"

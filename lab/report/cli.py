@@ -1,4 +1,10 @@
-"""``navlab report`` and ``navlab export``: the command lines over a finished (or partial) run directory."""
+"""``navlab report`` and ``navlab export``: the command lines over a finished (or partial) run directory.
+
+Neither prints a traceback for a bad run directory: a path that is not one exits 2 with one line; a
+``results.db`` that is not a results database raises ``ResultsDatabaseError`` and a ``cells.json`` that is not
+one ``ConfigError``, which ``lab.cli.main`` prints as one line (exit 1 and 2). A bad ``config.yaml`` or episode
+file only costs the report a warning line (``lab.report.load``).
+"""
 
 from __future__ import annotations
 
@@ -21,11 +27,18 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
 
 
 def _check_run_dir(path: str) -> Path | None:
+    """``path`` as a run directory, or None after one ``error:`` line saying why it is not one."""
     run_dir = Path(path)
-    if not (run_dir / "results.db").is_file():
-        print(f"error: {run_dir}: not a run directory (no results.db)", file=sys.stderr)
-        return None
-    return run_dir
+    if not run_dir.exists():
+        why = "no such directory"
+    elif not run_dir.is_dir():
+        why = "not a directory"
+    elif not (run_dir / "results.db").is_file():
+        why = "no results.db"
+    else:
+        return run_dir
+    print(f"error: {run_dir}: not a run directory ({why})", file=sys.stderr)
+    return None
 
 
 def run_report(args: argparse.Namespace) -> int:

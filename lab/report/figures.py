@@ -32,6 +32,14 @@ def _plt():
     return plt
 
 
+def close_all() -> None:
+    """Close every open figure (after a plot failed half way), when matplotlib was ever imported."""
+    import sys
+
+    if "matplotlib.pyplot" in sys.modules:
+        sys.modules["matplotlib.pyplot"].close("all")
+
+
 def _png(fig) -> bytes:
     buf = io.BytesIO()
     fig.savefig(buf, format="png")
@@ -62,6 +70,7 @@ def _zoom(ax, paths: list[np.ndarray], data: dict[str, np.ndarray], margin: floa
     if goals is not None and len(goals):
         pts.append(goals[:, :2])
     xy = np.concatenate(pts)
+    xy = xy[np.all(np.isfinite(xy), axis=1)]  # a diverged episode's NaN poses; the start is always finite
     lo, hi = xy.min(axis=0) - margin, xy.max(axis=0) + margin
     ext = data["map_extent"]
     ax.set_xlim(max(lo[0], ext[0]), min(hi[0], ext[1]))
@@ -94,7 +103,7 @@ def trajectory_grid(cells: list[CellData]) -> bytes | None:
         ref, ex = data["reference"], data["executed"]
         ax.plot(ref[:, 0], ref[:, 1], "--", color="#ff7f0e", lw=0.9, label="reference")
         ax.plot(ex[:, 0], ex[:, 1], "-", color="#1f77b4", lw=1.3, label="executed")
-        hits = data["collision"].astype(bool)
+        hits = data.get("collision", np.zeros(len(ex))).astype(bool)
         if hits.any():
             ax.plot(ex[hits, 0], ex[hits, 1], "x", color="#d62728", ms=3, label="contact")
         outcome = next((r["outcome"] for r in cell.rows if r["episode"] == episode), "")
@@ -159,7 +168,8 @@ def tracking_error_plot(cells: list[CellData], max_cells: int = 10) -> bytes | N
             continue
         for t, e in series:
             ax.plot(t, 100 * e, "-", color=colour, lw=0.5, alpha=0.3)
-        grid = np.arange(0.0, max(t[-1] for t, _ in series), 0.1)
+        end = max(t[-1] for t, _ in series)
+        grid = np.arange(0.0, end, max(0.1, end / 10_000))  # at most 10^4 samples, whatever the episode length
         alive = [np.where(grid <= t[-1], np.interp(grid, t, e), np.nan) for t, e in series]
         with np.errstate(invalid="ignore"):
             mean = np.nanmean(np.vstack(alive), axis=0)

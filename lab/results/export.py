@@ -5,6 +5,10 @@ then one column per swept config path (named by the path, e.g. ``robot.mass``; a
 fixed column, such as ``seed``, is named ``sweep.seed``), then one column per metric (SI units, names as in
 ``lab.runner.episode``), then ``finished_at`` [s, Unix time]. A metric an episode lacks is null. Override
 values that are lists or mappings are JSON text; a column mixing numbers and text is text.
+
+Errors are one line: ``lab.results.store.ResultsDatabaseError`` for a ``results.db`` that is not a results
+database (or holds a row that cannot be decoded), ``lab.config.ConfigError`` for a ``cells.json`` that is not
+a list of cells.
 """
 
 from __future__ import annotations
@@ -13,24 +17,52 @@ import json
 from pathlib import Path
 from typing import Any
 
-from lab.results.store import ResultsStore
+from lab.config.loader import ConfigError
+from lab.results.store import ResultsDatabaseError, ResultsStore
 
 FIXED = ("experiment_hash", "cell", "label", "episode", "seed", "outcome", "reason", "instruction", "config_hash")
 
 
+def read_cells(run_dir: Path) -> list[dict[str, Any]] | None:
+    """A sweep's ``cells.json``: per cell ``index`` (int), ``label`` (str) and ``overrides`` (a mapping);
+    None for a single run (no ``cells.json``).
+
+    Raises:
+        ConfigError: the file is not JSON, or not a list of such cells.
+    """
+    path = Path(run_dir) / "cells.json"
+    if not path.is_file():
+        return None
+    try:
+        meta = json.loads(path.read_text())
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"{path}: not valid JSON ({str(exc).splitlines()[0][:80]})") from None
+    if not isinstance(meta, list):
+        raise ConfigError(f"{path}: expected a list of cells, got {type(meta).__name__}")
+    cells = []
+    for i, m in enumerate(meta):
+        try:
+            index, label, overrides = int(m["index"]), str(m["label"]), m.get("overrides", {})
+        except (TypeError, KeyError, ValueError, AttributeError):
+            raise ConfigError(f"{path}: entry {i} is not a cell with an integer index and a label") from None
+        if not isinstance(overrides, dict):
+            raise ConfigError(f"{path}: entry {i}: overrides must be a mapping, got {type(overrides).__name__}")
+        cells.append({**m, "index": index, "label": label, "overrides": overrides})
+    return cells
+
+
 def cell_labels(run_dir: Path) -> dict[int, str]:
     """Cell index -> label from ``cells.json`` (a single run's one cell is ``base``)."""
-    meta = run_dir / "cells.json"
-    if not meta.is_file():
+    meta = read_cells(run_dir)
+    if meta is None:
         return {0: "base"}
-    return {int(c["index"]): c["label"] for c in json.loads(meta.read_text())}
+    return {c["index"]: c["label"] for c in meta}
 
 
 def flat_rows(run_dir: str | Path) -> list[dict[str, Any]]:
     """Every stored row of ``run_dir`` flattened to one mapping per episode, all with the same keys."""
     run_dir = Path(run_dir)
-    with ResultsStore(run_dir / "results.db") as store:
-        rows = store.rows()
+    rows = read_rows(run_dir / "results.db")
     labels = cell_labels(run_dir)
     override_cols: dict[str, str] = {}  # path -> column name, in first-seen order
     metric_cols: set[str] = set()
@@ -50,6 +82,24 @@ def flat_rows(run_dir: str | Path) -> list[dict[str, Any]]:
         flat["finished_at"] = r["finished_at"]
         out.append({k: flat[k] for k in (*FIXED, *override_cols.values(), *metrics, "finished_at")})
     return _unify(out)
+
+
+def read_rows(db: Path) -> list[dict[str, Any]]:
+    """Every stored row of the results database ``db`` (``ResultsStore.rows``), decodable or an error.
+
+    Raises:
+        ResultsDatabaseError: ``db`` is not a results database, or a row's JSON cannot be decoded.
+    """
+    with ResultsStore(db) as store:
+        try:
+            rows = store.rows()
+        except ValueError as exc:  # a row's metrics or overrides are not JSON
+            raise ResultsDatabaseError(f"{db}: a stored row cannot be decoded ({str(exc)[:80]})") from None
+    for r in rows:
+        for key in ("metrics", "overrides"):
+            if not isinstance(r[key], dict):
+                r[key] = {}
+    return rows
 
 
 def _scalar(value: Any) -> Any:

@@ -23,14 +23,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``navlab study``; returns the exit code (2: a bad study file)."""
-    from lab.config import apply_override
     from lab.studies import STUDIES
     from lab.studies.common import load_study
 
-    try:
-        study = load_study(args.file, quick=args.quick)
-        for item in args.overrides:
-            apply_override(study, item)
+    try:  # the whole study, overrides applied, every cell validated before anything runs
+        study = load_study(args.file, quick=args.quick, overrides=args.overrides)
     except ConfigError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -10,9 +10,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from lab.config import ConfigError
-from lab.config.loader import read_yaml_mapping
-
 
 @dataclass
 class Table:
@@ -33,22 +30,17 @@ def deep_merge(base: dict[str, Any], extra: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def load_study(path: str | Path, quick: bool = False) -> dict[str, Any]:
-    """The study tree of ``path``; with ``quick`` its ``quick:`` block merged over it.
+def load_study(path: str | Path, quick: bool = False, overrides: list[str] | tuple[str, ...] = ()) -> dict[str, Any]:
+    """The study tree of ``path`` as ``navlab study`` runs it: with ``quick`` its ``quick:`` block merged over it,
+    then ``overrides`` (``--set PATH=VALUE``) applied; validated whole first (:mod:`lab.studies.schema`).
 
     Raises:
-        ConfigError: a missing or malformed file, or no known ``study:``.
+        ConfigError: one line: a missing or malformed file, an unknown ``study:``, a bad field or a bad cell.
     """
-    from lab.studies import STUDIES
+    from lab.studies.schema import check_study
 
-    raw = read_yaml_mapping(path, "study")
-    kind = raw.get("study")
-    if kind not in STUDIES:
-        raise ConfigError(f"{path}: study: expected one of {', '.join(STUDIES)}, got {kind!r}")
-    q = raw.pop("quick", None) or {}
-    if not isinstance(q, dict):
-        raise ConfigError(f"{path}: quick: must be a mapping")
-    return deep_merge(raw, q) if quick else raw
+    tree, _ = check_study(path, overrides, quick)
+    return tree
 
 
 def fmt(value: Any) -> str:

@@ -27,7 +27,8 @@ def sweep_table(cells: list[Cell], rows: list[dict[str, Any]], title: str):
     """A rich Table: per cell its label, episode count, headline metrics with CIs and outcome counts."""
     from rich.table import Table
 
-    table = Table(title=title, title_style="bold", caption="mean [95% CI]: Wilson for SR, Student-t otherwise")
+    caption = "mean [95% CI]: Wilson for rates, bootstrap for bounded metrics, Student-t otherwise; none below 3"
+    table = Table(title=title, title_style="bold", caption=caption)
     table.add_column("cell", justify="right")
     table.add_column("overrides")
     table.add_column("n", justify="right")

@@ -162,7 +162,7 @@ class DrivingTask:
         # behind slower cars): the first reaction to that start belongs to the scenario, not to the driving
         settled = log["t"] >= min(self.cfg.comfort_warmup, float(log["t"][-1]) / 2)
         c, ratios = comfort(log["t"][settled], ego[settled, 2], ego_v[settled])
-        ep = ego_progress(*self._progress_windows(log["t"], ego))
+        ep = ego_progress(*self._progress_windows(log["t"], ego), nc=nc, dac=dac)  # NAVSIM v1.1: EP x NC x DAC
         ol: dict[str, float] = {}
         if plan_t is not None and len(plan_t) == len(plans):
             experts = [self._oracle.plans.get(round(tp, 6)) for tp in plan_t]

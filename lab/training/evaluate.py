@@ -141,15 +141,13 @@ def held_out_check(cfg: EvalConfig, base: Path, eval_seeds: set[int], collected:
     return line
 
 
-def _mean_ci(values: list[float]) -> tuple[float, float]:
-    """Mean and the half-width of a normal-approximation 95 % interval (0 for fewer than 2 values)."""
-    if not values:
-        return float("nan"), float("nan")
-    m = sum(values) / len(values)
-    if len(values) < 2:
-        return m, 0.0
-    var = sum((v - m) ** 2 for v in values) / (len(values) - 1)
-    return m, 1.96 * math.sqrt(var / len(values))
+def _mean_ci(metric: str, values: list[float]) -> tuple[float, float, float]:
+    """Mean and 95 % interval ``(lo, hi)`` as the report computes them (``lab.report.stats``: Wilson for SR, a
+    bootstrap inside [0, 1] for SPL; NaN bounds below 3 episodes)."""
+    from lab.report.stats import interval
+
+    ci = interval(metric, values)
+    return ci.mean, ci.lo, ci.hi
 
 
 def evaluate(
@@ -185,8 +183,8 @@ def evaluate(
             rows = [r for r in res.rows if r["cell"] == cell.index]
             eval_seeds |= {int(r["seed"]) for r in rows}
             policy, rig = names[cell.index]
-            sr, sr_ci = _mean_ci([float(r["outcome"] == "success") for r in rows])
-            spl, spl_ci = _mean_ci([float(r["metrics"].get("spl", 0.0) or 0.0) for r in rows])
+            sr, sr_lo, sr_hi = _mean_ci("success", [float(r["outcome"] == "success") for r in rows])
+            spl, spl_lo, spl_hi = _mean_ci("spl", [float(r["metrics"].get("spl", 0.0) or 0.0) for r in rows])
             table.append(
                 {
                     "task": task.name,
@@ -194,9 +192,11 @@ def evaluate(
                     "rig": rig,
                     "episodes": len(rows),
                     "sr": sr,
-                    "sr_ci95": sr_ci,
+                    "sr_lo95": sr_lo,
+                    "sr_hi95": sr_hi,
                     "spl": spl,
-                    "spl_ci95": spl_ci,
+                    "spl_lo95": spl_lo,
+                    "spl_hi95": spl_hi,
                     "collisions": sum(float(r["metrics"].get("collisions", 0.0) or 0.0) for r in rows)
                     / max(len(rows), 1),
                     "outcomes": _count([r["outcome"] for r in rows]),
@@ -210,6 +210,14 @@ def evaluate(
     console.print(f"evaluation table: {out / 'table.md'}")
     console.print((out / "table.md").read_text())
     return table
+
+
+def _sr_text(row: dict[str, Any]) -> str:
+    """``"34 % [22, 48]"``: SR and its Wilson interval in percent (the interval from 3 episodes on)."""
+    text = f"{100 * row['sr']:.0f} %"
+    if math.isfinite(row["sr_lo95"]) and math.isfinite(row["sr_hi95"]):
+        text += f" [{100 * row['sr_lo95']:.0f}, {100 * row['sr_hi95']:.0f}]"
+    return text
 
 
 def _count(items: list[str]) -> dict[str, int]:
@@ -238,7 +246,7 @@ def _write(out: Path, cfg: EvalConfig, table: list[dict[str, Any]], held: str, q
             cells = []
             for rig in rigs:
                 r = by.get((task, policy, rig))
-                cells += [f"{100 * r['sr']:.0f} %", f"{r['spl']:.2f}"] if r else ["-", "-"]
+                cells += [_sr_text(r), f"{r['spl']:.2f}"] if r else ["-", "-"]
             lines.append(f"| {task} | {policy} | " + " | ".join(cells) + " |")
     n = {r["episodes"] for r in table}
     lines += ["", f"episodes per cell: {sorted(n)}"]

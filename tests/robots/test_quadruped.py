@@ -150,17 +150,21 @@ def test_deterministic():
 
 
 def test_failure_on_absurd_acceleration_and_low_base():
-    body = build(tau_v=0.005, accel_max=(100.0, 100.0))
+    # the schema's largest acceleration with a low fall tilt (absurder values are refused by the schema)
+    body = build(tau_v=0.005, accel_max=(20.0, 20.0), fall_tilt_deg=20.0)
     try:
         assert body.failure() is None
-        drive(body, TwistCommand(1.0), 0.1)  # 100 m/s^2 for 10 ms: tilt atan(0.3 * 100 / 9.81) = 72 deg
+        drive(body, TwistCommand(1.0), 0.1)  # 20 m/s^2 for 50 ms: tilt atan(0.3 * 20 / 9.81) = 31 deg > 20
         outcome, reason = body.failure()
         assert outcome is Outcome.FELL and "tilt" in reason
         body.reset(Pose())
         assert body.failure() is None  # reset clears it
     finally:
         body.scene.close()
-    body = build(base_height=0.12)
+    # a base below the fall height is refused by the schema; unvalidated (model_copy), the body still judges it
+    scene = scenes.make(EmptySceneConfig(), seed=0)
+    body = robots.make(CFG.model_copy(update={"base_height": 0.12}), scene)
+    body.scene = scene
     try:
         outcome, reason = body.failure()
         assert outcome is Outcome.FELL and "height" in reason

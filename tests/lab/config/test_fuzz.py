@@ -153,7 +153,7 @@ def test_mutations_of_every_shipped_file_validate_or_fail_in_one_line(shipped, t
         _check(capsys, ["validate", str(target)])
         paths = [".".join(map(str, p)) for p in _paths(tree) if all(isinstance(k, str) for k in p)]
         if paths:
-            value = rng.choice(["nan", ".inf", "-1", "true", "null", "[", "{a: [b", "1e308", "9" * 5000, "[[[[[[]]]]]]"])
+            value = rng.choice(["nan", ".inf", "-1", "true", "null", "[", "{a: [b", "1e308", "9" * 5000, "[[[]]]"])
             _check(capsys, ["validate", str(shipped), "--set", f"{rng.choice(paths)}={value}"])
 
 

@@ -15,10 +15,13 @@ from lab.config.loader import MAX_DEPTH, MAX_VALUES, check_tree, clip, parse_yam
 ROOT = Path(__file__).resolve().parents[3]
 QUICKSTART = str(ROOT / "experiments" / "quickstart.yaml")
 
-LAUGHS = "".join(
-    f"{k}: &{k} [{', '.join([f'*{p}'] * 9) if p else ', '.join(['lol'] * 9)}]\n"
-    for p, k in zip(["", "a", "b", "c", "d", "e", "f"], "abcdefg", strict=True)
-) + "name: *g\n"
+LAUGHS = (
+    "".join(
+        f"{k}: &{k} [{', '.join([f'*{p}'] * 9) if p else ', '.join(['lol'] * 9)}]\n"
+        for p, k in zip(["", "a", "b", "c", "d", "e", "f"], "abcdefg", strict=True)
+    )
+    + "name: *g\n"
+)
 
 
 def _one_line(capsys, code: int = 2) -> str:

@@ -46,7 +46,7 @@ def test_malformed_file_exits_2_with_one_line(tmp_path, capsys, content, expecte
 
 def test_missing_file_exits_2(capsys):
     assert main(["validate", "/nonexistent/exp.yaml"]) == 2
-    assert "no such experiment file" in capsys.readouterr().err
+    assert "no such config file" in capsys.readouterr().err
 
 
 def test_console_script_prints_no_traceback(tmp_path):

@@ -8,9 +8,11 @@ import numpy as np
 import pytest
 
 from lab.metrics.driving import (
+    COMFORT_LIMITS,
     box_corners,
     boxes_overlap,
     comfort,
+    comfort_signals,
     drivable_area_compliance,
     ego_progress,
     no_collision,
@@ -108,6 +110,80 @@ def test_ego_progress_and_the_combined_score():
     assert pdms(1.0, 1.0, 0.0, 0.5, 1.0) == pytest.approx((0 + 2.5 + 2) / 12)
     assert pdms(0.5, 1.0, 1.0, 1.0, 0.0) == pytest.approx(0.5 * 10 / 12)
     assert pdms(1.0, 0.0, 1.0, 1.0, 1.0) == 0.0
+
+
+def test_ego_progress_is_weighted_by_nc_and_dac_before_it_is_normalised():
+    """NAVSIM v1.1: the ego's raw progress times NC * DAC, over the best weighted progress."""
+    ep = ego_progress(np.array([8.0]), np.array([10.0]), nc=0.5)  # NC 0.5, 8 of 10 m
+    assert ep == pytest.approx(0.4)
+    assert pdms(0.5, 1.0, 1.0, ep, 1.0) == pytest.approx(0.375)  # (5 + 2 + 2) / 12 / 2
+    assert ego_progress(np.array([8.0]), np.array([10.0])) == pytest.approx(0.8)  # unweighted: PDMS 0.458 before
+    assert pdms(0.5, 1.0, 1.0, 0.8, 1.0) == pytest.approx(0.4583, abs=1e-4)
+    assert ego_progress(np.array([15.0]), np.array([10.0]), nc=0.5) == pytest.approx(0.75)  # 7.5 of 10, not 0.5 * 1
+    assert ego_progress(np.array([8.0]), np.array([10.0]), nc=1.0, dac=0.0) == 0.0
+    assert ego_progress(np.array([3.0]), np.array([4.0]), nc=0.5) == 1.0  # at most 5 m either way
+    assert ego_progress(np.array([3.0]), np.array([4.0]), dac=0.0) == 0.0
+    assert ego_progress(np.array([4.0]), np.array([5.0])) == 1.0  # the best progress must exceed 5 m
+    assert ego_progress(np.array([-3.0]), np.array([10.0])) == 0.0  # backwards counts as no progress
+    assert ego_progress(np.array([]), np.array([]), dac=0.0) == 0.0
+    # the module's window example: episode-wide NC over windows 8 / 10 and 10 / 10 m
+    assert ego_progress(np.array([8.0, 10.0]), np.array([10.0, 10.0]), nc=0.5) == pytest.approx(0.45)
+
+
+def _rotating_acceleration(amplitude: float, omega: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Heading and speed whose body-frame acceleration ``(A cos wt, A sin wt)`` turns at constant magnitude A."""
+    speed = 15.0 + amplitude / omega * np.sin(omega * t)
+    yaw_rate = amplitude * np.sin(omega * t) / speed
+    heading = np.concatenate([[0.0], np.cumsum(0.5 * (yaw_rate[1:] + yaw_rate[:-1]) * np.diff(t))])
+    return heading, speed
+
+
+def test_jerk_is_the_derivative_of_the_acceleration_magnitude():
+    t = np.arange(0.0, 8.0 + 1e-9, DT)
+    # steady cornering, 10 m/s at 0.3 rad/s: the world-frame jerk vector has size v w^2 = 0.9 m/s^3 throughout,
+    # the acceleration's magnitude (3 m/s^2) does not change
+    heading, speed = 0.3 * t, np.full_like(t, 10.0)
+    velocity = np.column_stack([speed * np.cos(heading), speed * np.sin(heading)])
+    jerk_vector = np.gradient(np.gradient(velocity, DT, axis=0), DT, axis=0)
+    np.testing.assert_allclose(np.linalg.norm(jerk_vector, axis=1)[2:-2], 0.9, rtol=1e-3)
+    signals = comfort_signals(t, heading, speed)
+    np.testing.assert_allclose(signals["lat_acceleration"], 3.0, atol=1e-8)
+    assert np.max(np.abs(signals["jerk"])) < 1e-8
+    # a 3 m/s^2 acceleration turning from braking to cornering at 1 rad/s: its components change at 3 m/s^3,
+    # its magnitude does not
+    heading, speed = _rotating_acceleration(3.0, 1.0, t)
+    signals = comfort_signals(t, heading, speed)
+    components = np.hypot(np.gradient(signals["lon_acceleration"], DT), np.gradient(signals["lat_acceleration"], DT))
+    np.testing.assert_allclose(components[10:-10], 3.0, rtol=0.02)
+    assert np.max(np.abs(signals["jerk"])) < 0.1
+    assert comfort(t, heading, speed)[1]["jerk"] < 0.1 / COMFORT_LIMITS["jerk"][1]
+    # the module's curve entry: 10 m/s, yaw rate 0 -> 0.3 rad/s over 1 s (lateral 0 -> 3 m/s^2)
+    t = np.arange(0.0, 6.0 + 1e-9, DT)
+    yaw_rate = np.clip(t - 2.0, 0.0, 1.0) * 0.3
+    heading = np.concatenate([[0.0], np.cumsum(0.5 * (yaw_rate[1:] + yaw_rate[:-1]) * DT)])
+    assert np.max(comfort_signals(t, heading, np.full_like(t, 10.0))["jerk"]) == pytest.approx(2.477, abs=1e-3)
+
+
+def test_a_value_at_a_comfort_bound_is_not_comfortable():
+    t = T
+    still = np.zeros_like(t)
+    c, ratios = comfort(t, still, 10.0 + 2.40 * t)  # longitudinal acceleration exactly at the upper bound
+    assert c == 0.0 and ratios["lon_acceleration"] == 1.0
+    assert comfort(t, still, 10.0 + 2.3999 * t)[0] == 1.0
+    c, ratios = comfort(t, still, 30.0 - 4.05 * t)  # exactly at the lower bound
+    assert c == 0.0 and ratios["lon_acceleration"] == 1.0
+    c, ratios = comfort(t, 0.95 * t, np.full_like(t, 5.0))  # yaw rate exactly at its bound (lateral 4.75 m/s^2)
+    assert c == 0.0 and ratios["yaw_rate"] == 1.0 and ratios["lat_acceleration"] < 1.0
+    assert comfort(t, 0.9499 * t, np.full_like(t, 5.0))[0] == 1.0
+
+
+def test_comfort_over_the_module_brake_example():
+    """A 1 s brake at -4.5 m/s^2 in 4 s at 15 m/s: the smoothed deceleration peaks at 4.61 m/s^2, past 4.05."""
+    t = np.arange(0.0, 4.0 + 1e-9, DT)
+    accel = np.where((t >= 1.5) & (t < 2.5), -4.5, 0.0)
+    speed = 15.0 + np.concatenate([[0.0], np.cumsum(0.5 * (accel[1:] + accel[:-1]) * DT)])
+    c, ratios = comfort(t, np.zeros_like(t), speed)
+    assert c == 0.0 and ratios["lon_acceleration"] == pytest.approx(4.605 / 4.05, abs=1e-3)
 
 
 def test_open_loop_l2_and_plan_collisions():

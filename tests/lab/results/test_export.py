@@ -38,4 +38,7 @@ def test_cli_export_and_bad_run_dir(serial_sweep, tmp_path, capsys):  # noqa: F8
     assert main(["export", str(serial_sweep.run_dir), "--format", "csv", "--out", str(tmp_path / "x.csv")]) == 0
     assert (tmp_path / "x.csv").read_text().count("\n") == 5  # header + 4 episodes
     assert main(["export", str(tmp_path / "nowhere")]) == 2
+    assert capsys.readouterr().err.strip().endswith("not a run directory (no such directory)")
+    (tmp_path / "empty").mkdir()
+    assert main(["export", str(tmp_path / "empty")]) == 2
     assert capsys.readouterr().err.strip().endswith("not a run directory (no results.db)")

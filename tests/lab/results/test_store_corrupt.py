@@ -62,7 +62,7 @@ def test_an_empty_file_beside_episode_files_is_a_truncated_store(tmp_path):
     path.write_bytes(b"")
     (tmp_path / "episodes").mkdir()
     (tmp_path / "episodes" / "00000.npz").write_bytes(b"x")
-    with pytest.raises(ResultsDatabaseError, match="empty .0 bytes. but"):
+    with pytest.raises(ResultsDatabaseError, match=r"empty \(0 bytes\) but"):
         ResultsStore(path)
 
 

@@ -84,5 +84,5 @@ def test_cli_sweep_run_and_validate(tmp_path, capsys):
     assert len(list((tmp_path / "runs").iterdir())) == 1
     assert main(["sweep", str(exp), "--set", "sweep.robot.mass=[-1]"]) == 2
     err = capsys.readouterr().err
-    assert err.startswith("error: sweep cell 0 (robot.mass=-1): robot.mass: must be > 0") and err.count("\n") == 1
+    assert err.startswith("error: sweep cell 0 (robot.mass=-1): robot.mass: must be >= 0.5") and err.count("\n") == 1
     assert main(["sweep", str(exp), "--serial", "--ray"]) == 2  # exclusive executors: argparse's usage error

@@ -66,7 +66,7 @@ def test_bad_blocks_are_one_line_errors(block, message):
 
 def test_cells_validate_with_the_cell_named():
     raw = fast_raw(sweep={"robot.mass": [6.0, -1.0]})
-    with pytest.raises(ConfigError, match=r"^sweep cell 1 \(robot.mass=-1.0\): robot.mass: must be > 0"):
+    with pytest.raises(ConfigError, match=r"^sweep cell 1 \(robot.mass=-1.0\): robot.mass: must be >= 0.5"):
         cell_configs(raw)
     raw = fast_raw(sweep={"robot.masss": [6.0]})
     with pytest.raises(ConfigError, match=r"^sweep cell 0 \(robot.masss=6.0\): robot.masss: unknown key$"):
