@@ -306,16 +306,16 @@ def config_hash(cfg: ExperimentConfig) -> str:
 
 
 def _checkpoint_fingerprints(node: Any, where: str = "") -> dict[str, str]:
-    """``{field path: fingerprint}`` of every ``checkpoint`` string in a dumped config (policy, learner, the
-    remote policy's local section)."""
-    from lab.navfom.shipped import checkpoint_fingerprint
+    """``{field path: fingerprint}`` of every ``checkpoint`` and vision-tower path in a dumped config (policy,
+    learner, the remote policy's local section)."""
+    from lab.navfom.shipped import checkpoint_fingerprint, resolve_tower
 
     out: dict[str, str] = {}
     if isinstance(node, dict):
         for key, value in node.items():
             path = f"{where}.{key}" if where else str(key)
-            if key == "checkpoint" and isinstance(value, str):
-                fp = checkpoint_fingerprint(value)
+            if key in ("checkpoint", "dinov2_path", "siglip_path") and isinstance(value, str):
+                fp = checkpoint_fingerprint(resolve_tower(value))  # weights, by content: new towers, new run
                 if fp is not None:
                     out[path] = fp
             else:

@@ -458,6 +458,14 @@ class NavFoMPolicyConfig(Section):
         "lab, the default); null: the preset with random weights",
     )
     preset: Literal["tiny", "paper"] = Field("tiny", description="architecture when no checkpoint is given")
+    dinov2_path: str | None = Field(
+        None,
+        description="with no checkpoint: DINOv2 tower weights, a transformers save_pretrained directory or "
+        "'lab-dinov2' (pretrained on lab renders, shipped); null: the preset's random tower",
+    )
+    siglip_path: str | None = Field(
+        None, description="with no checkpoint: SigLIP vision tower weights, a directory or 'lab-siglip' (shipped)"
+    )
     init_seed: int = Field(0, ge=0, description="weight init seed of a preset model")
     budget: int | None = Field(
         None, ge=66, le=1_000_000, description="BATS token budget B; null: the model's (a checkpoint's training budget)"
@@ -471,6 +479,15 @@ class NavFoMPolicyConfig(Section):
     eps: float = Field(0.1, gt=0, lt=1, description="BATS probability floor")
     bats_mode: Literal["deterministic", "bernoulli"] = "deterministic"
     threads: int | None = Field(None, ge=1, le=256, description="torch CPU threads; null: torch's default")
+
+    @field_validator("dinov2_path", "siglip_path")
+    @classmethod
+    def _tower_exists(cls, value: str | None) -> str | None:
+        from lab.navfom.shipped import resolve_tower
+
+        if value is not None and not (Path(resolve_tower(value)) / "config.json").is_file():
+            raise ValueError(f"no transformers tower (config.json) in {value[:80]!r}")
+        return value
 
     @field_validator("checkpoint")
     @classmethod

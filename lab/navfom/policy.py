@@ -49,7 +49,11 @@ class NavFoMPolicy:
             except (OSError, ValueError) as exc:
                 raise PolicyError(f"cannot load NavFoM checkpoint {cfg.checkpoint}: {exc}") from exc
         else:
-            self.model = NavFoM.from_preset(cfg.preset, seed=cfg.init_seed)
+            towers = {k: v for k, v in (("dinov2_path", cfg.dinov2_path), ("siglip_path", cfg.siglip_path)) if v}
+            try:
+                self.model = NavFoM.from_preset(cfg.preset, seed=cfg.init_seed, **towers)
+            except (OSError, ValueError) as exc:
+                raise PolicyError(f"cannot load the vision towers {towers}: {exc}") from exc
         self.model.eval()
         self._history: list[list] = []  # per past step: one FrameTokens (coarse) per camera
         self._instruction = ""

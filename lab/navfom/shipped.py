@@ -14,6 +14,17 @@ from pathlib import Path
 
 CHECKPOINTS = Path(__file__).resolve().parent / "checkpoints"
 SHIPPED = ("navfom-tiny",)
+# Vision towers pretrained on lab renders (`navlab pretrain experiments/pretrain/lab_towers.yaml`): transformers
+# `save_pretrained` directories that `dinov2_path` / `siglip_path` name like real DINOv2 / SigLIP weights.
+TOWERS = Path(__file__).resolve().parent / "towers"
+SHIPPED_TOWERS = {"lab-dinov2": "dinov2", "lab-siglip": "siglip", "lab-siglip-text": "siglip_text"}
+
+
+def resolve_tower(value: str | None) -> str | None:
+    """A shipped tower's name (``lab-dinov2``, ``lab-siglip``) -> its directory; anything else unchanged."""
+    if value in SHIPPED_TOWERS:
+        return str(TOWERS / SHIPPED_TOWERS[value])
+    return value
 
 
 def resolve_checkpoint(value: str | None) -> str | None:

@@ -26,13 +26,16 @@ SIGLIP_STD = (0.5, 0.5, 0.5)
 
 
 def build_encoders(config: NavFoMConfig) -> tuple[Dinov2Model, SiglipVisionModel]:
-    """DINOv2 and SigLIP vision towers: loaded from ``*_path`` (local files only) or built from the config dicts."""
+    """DINOv2 and SigLIP vision towers: loaded from ``*_path`` (a local ``save_pretrained`` directory, or a shipped
+    tower's name: ``lab-dinov2``, ``lab-siglip``) or built from the config dicts."""
+    from lab.navfom.shipped import resolve_tower
+
     if config.dinov2_path:
-        dino = Dinov2Model.from_pretrained(config.dinov2_path, local_files_only=True)
+        dino = Dinov2Model.from_pretrained(resolve_tower(config.dinov2_path), local_files_only=True)
     else:
         dino = Dinov2Model(Dinov2Config(**config.dinov2))
     if config.siglip_path:
-        siglip = SiglipVisionModel.from_pretrained(config.siglip_path, local_files_only=True)
+        siglip = SiglipVisionModel.from_pretrained(resolve_tower(config.siglip_path), local_files_only=True)
     else:
         siglip = SiglipVisionModel(SiglipVisionConfig(**config.siglip))
     return dino, siglip
