@@ -228,7 +228,7 @@ def format_error(exc: ValidationError, raw: Any) -> str:
         return f"{_join(path)}: required field is missing"
     reason = clip(_reason(kind, msg, err.get("ctx", {})), 160)
     if kind in ("value_error", "assertion_error") or got is None or isinstance(got, dict):
-        return f"{_join(path)}: {reason}"
+        return f"{_join(path)}: {reason}" if path else reason  # a rule across sections names its fields itself
     return f"{_join(path)}: {reason}, got {short_repr(got)}"
 
 

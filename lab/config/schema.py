@@ -20,6 +20,7 @@ PositiveFloat = Annotated[float, Field(gt=0, le=1e6, allow_inf_nan=False)]
 NonNegFloat = Annotated[float, Field(ge=0, le=1e6, allow_inf_nan=False)]
 Seed = Annotated[int, Field(ge=0, le=2**32 - 1)]
 MAX_GRID_CELLS = 4_000_000  # a scene's occupancy grid: 2000 x 2000 cells, ~0.1 GB of planning fields
+MAX_VOXELS = 1_500_000  # a UAV's voxel graph (default district: 400 k voxels), ~0.6 GB of shortest-path graph
 
 
 def bounded(lo: float, hi: float, *, open_lo: bool = False) -> Any:
@@ -887,6 +888,24 @@ class ExperimentConfig(Section):
             raise ValueError(
                 "perturb.mass_scale applies to wheeled and uav bodies; the multibody quadruped has "
                 "robot.multibody.mass_scale, the template and the car have no mass"
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _voxels(self) -> ExperimentConfig:
+        """A UAV plans on a voxel grid of its scene (``lab.tasks.aerial.voxel_grid``: ~0.2 m cells indoors, ~1 m
+        outdoors): refuse one whose shortest-path graph would not fit this machine's memory (~0.4 kB a voxel)."""
+        if self.robot.type != "uav" or self.scene.type not in ("indoor", "outdoor"):
+            return self
+        res = self.scene.resolution
+        cell = (max(1, round(0.2 / res)) if res < 0.2 else max(1, round(1.0 / res))) * res
+        sx, sy = self.scene.size if self.scene.type == "indoor" else (self.scene.size, self.scene.size)
+        top = self.scene.wall_height if self.scene.type == "indoor" else self.scene.ceiling
+        voxels = math.ceil(sx / cell) * math.ceil(sy / cell) * math.ceil(top / cell)
+        if voxels > MAX_VOXELS:
+            raise ValueError(
+                f"a UAV in this scene plans over {voxels} voxels of {cell:g} m, more than {MAX_VOXELS}; use a smaller "
+                "scene or a lower scene.ceiling"
             )
         return self
 

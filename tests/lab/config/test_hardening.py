@@ -102,6 +102,13 @@ def test_values_that_cannot_be_physical_are_refused(capsys, override, expected):
     assert expected in _one_line(capsys)
 
 
+def test_a_uav_voxel_graph_too_large_for_memory_is_refused(capsys):
+    uav = str(ROOT / "experiments" / "uav_pointnav_outdoor.yaml")
+    assert main(["validate", uav, "--set", "scene.size=500", "--set", "scene.ceiling=200"]) == 2
+    assert _one_line(capsys).startswith("error: a UAV in this scene plans over 50000000 voxels of 1 m")
+    assert main(["validate", uav, "--set", "scene.size=150"]) == 0  # 150 x 150 x 40 voxels: fine
+
+
 def test_a_replay_file_that_is_not_one_is_refused_at_validation(tmp_path, capsys):
     junk = tmp_path / "junk.npz"
     junk.write_bytes(b"PK\x03\x04 not really a zip")
