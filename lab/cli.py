@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from lab.config import ConfigError, load_experiment, load_raw
 from lab.config.loader import clip, clip_path
 from lab.data import cli as collect_cli
+from lab.pretrain import cli as pretrain_cli
 from lab.report import cli as report_cli
 from lab.results.store import ResultsDatabaseError
 from lab.serve import cli as serve_cli
@@ -47,12 +48,15 @@ def _parser() -> argparse.ArgumentParser:
     study_cli.add_parser(sub)
     collect_cli.add_parser(sub)
     train_cli.add_parser(sub)
+    pretrain_cli.add_parser(sub)
     train_cli.add_eval_parser(sub)
     sweep_cli.add_parser(sub)
     report_cli.add_parsers(sub)
 
     bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
-    bench.add_argument("name", choices=["timing", "loop", "policy", "track", "template-fit", "serve", "sweep", "train"])
+    bench.add_argument(
+        "name", choices=["timing", "loop", "policy", "track", "template-fit", "serve", "sweep", "train", "probe"]
+    )
     bench.add_argument(
         "--n",
         type=_positive_int,
@@ -60,6 +64,11 @@ def _parser() -> argparse.ArgumentParser:
         help="problem count (timing: plans; loop: episodes; track: random plans; serve: requests)",
     )
     bench.add_argument("--data", default=None, help="dataset directory of `bench train` (default: a small one)")
+    bench.add_argument(
+        "--corpus", default=None, help="`bench probe`: pretraining corpus (default: runs/pretrain/lab-towers/corpus)"
+    )
+    bench.add_argument("--towers", default=None, help="`bench probe`: tower directory (default: the shipped ones)")
+    bench.add_argument("--out", default=None, help="`bench probe`: write probe.json and probe.md here")
     bench.add_argument(
         "--robot", choices=["uav", "wheeled", "quadruped", "car"], default="uav", help="body of `bench track`"
     )
@@ -110,6 +119,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return collect_cli.run(args)
         if args.command == "train":
             return train_cli.run(args)
+        if args.command == "pretrain":
+            return pretrain_cli.run(args)
         if args.command == "evaluate":
             return train_cli.run_eval(args)
         if args.command == "sweep":
@@ -119,6 +130,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "export":
             return report_cli.run_export(args)
         if args.command == "bench":
+            if args.name == "probe":
+                from lab.bench import probe as bench_probe
+
+                kwargs = {"corpus": args.corpus} if args.corpus else {}
+                bench_probe.main(towers=args.towers, out=args.out, **kwargs)
+                return 0
             if args.name == "train":
                 from lab.bench import train as bench_train
 

@@ -1,7 +1,8 @@
 """``navlab validate FILE``: every file the lab reads, checked without running anything.
 
 The kind of a file is told by its top-level keys: ``study:`` a study, ``sweep:`` a sweep, ``sources:`` a
-collection, ``tasks:`` an evaluation, ``data:`` a training run, anything else an experiment. Each kind is
+collection, ``tasks:`` an evaluation, ``data:`` a training run, ``corpus:`` a tower pretraining, anything else an
+experiment. Each kind is
 validated exactly as the command that runs it validates it, down to the experiments it names (a collection's
 sources, an evaluation's policy x rig cells, a study's cells), so a file that validates does not fail on a
 config error later.
@@ -16,7 +17,7 @@ from lab.config.loader import ConfigError, clip_path, load_raw, read_yaml_mappin
 
 
 def file_kind(raw: dict[str, Any]) -> str:
-    """``study``, ``sweep``, ``collection``, ``evaluation``, ``training`` or ``experiment``."""
+    """``study``, ``sweep``, ``collection``, ``evaluation``, ``training``, ``pretraining`` or ``experiment``."""
     if "study" in raw:
         return "study"
     if "sweep" in raw:
@@ -27,6 +28,8 @@ def file_kind(raw: dict[str, Any]) -> str:
         return "evaluation"
     if "data" in raw:
         return "training"
+    if "corpus" in raw or "dinov2" in raw:
+        return "pretraining"
     return "experiment"
 
 
@@ -51,6 +54,12 @@ def validate_file(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
 
         cfg = load_train_config(path, overrides)
         return f"{path}: ok (training: {cfg.steps} steps on {len(cfg.data)} dataset(s))"
+    if kind == "pretraining":
+        from lab.pretrain.config import load_pretrain_config
+
+        p = load_pretrain_config(path, overrides)
+        views = (p.corpus.train_shards + p.corpus.eval_shards) * len(p.corpus.kinds) * p.corpus.scenes_per_kind
+        return f"{path}: ok (pretraining: {views * p.corpus.views} views, {p.siglip.steps} + {p.dinov2.steps} steps)"
     from lab.config.loader import dump_resolved, load_experiment
 
     raw = load_raw(path, overrides)

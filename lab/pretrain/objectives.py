@@ -1,0 +1,178 @@
+"""The pretraining objectives: SigLIP's sigmoid image-text loss, dense simulator-label heads, DINO self-distillation.
+
+SigLIP (Zhai et al. 2023): ``logits = exp(t') * img @ txt.T + b`` with a learnable log-temperature ``t'``
+(init ``log 10``) and bias ``b`` (init -10), labels ``z = +1`` for matching pairs and -1 otherwise, loss
+``mean -log sigmoid(z * logits)`` over all pairs. Many views share a caption ("an empty road"), so every pair
+whose captions are the same string is a positive, not only the diagonal. The image embedding is the mean of
+``SiglipVisionModel``'s ``last_hidden_state`` (the patch tokens NavFoM reads) through a linear projection; the
+text embedding is ``SiglipTextModel``'s ``pooler_output`` (its own head); both L2-normalised.
+
+Dense: linear heads on the DINOv2 patch tokens predict each patch's majority category and colour (cross-entropy,
+0 = structure / none, object patches up-weighted) and its mean log-depth (L1). DINO (Caron et al. 2021):
+cross-entropy between the student's softmax (``student_temp``) and the centred, sharpened teacher softmax
+(``teacher_temp``) of the other view, through an MLP -> L2-normalised bottleneck -> weight-normalised prototype
+head.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import torch
+from torch import nn
+from torch.nn import functional as fn
+
+from lab.pretrain.labels import CATEGORIES, COLOURS
+
+MIN_DEPTH = 0.05  # [m] floor of the log-depth target
+
+
+# --- SigLIP -------------------------------------------------------------------------------------------------------
+
+
+def caption_targets(captions: Sequence[str]) -> torch.Tensor:
+    """``(B, B)`` float: +1 where two captions are the same string, else -1 (the diagonal is always +1)."""
+    ids: dict[str, int] = {}
+    codes = torch.tensor([ids.setdefault(c, len(ids)) for c in captions])
+    return (codes[:, None] == codes[None, :]).float() * 2 - 1
+
+
+def sigmoid_loss(
+    img: torch.Tensor, txt: torch.Tensor, log_scale: torch.Tensor, bias: torch.Tensor, targets: torch.Tensor
+) -> torch.Tensor:
+    """SigLIP's loss: mean over all ``(image, text)`` pairs of ``-log sigmoid(z * (exp(log_scale) img.txt + b))``.
+
+    Args:
+        img / txt: ``(B, D)`` L2-normalised embeddings.
+        log_scale / bias: scalar tensors (log-temperature and bias).
+        targets: ``(B, B)`` +1 / -1 (:func:`caption_targets`).
+    """
+    logits = log_scale.exp() * img @ txt.T + bias
+    return -fn.logsigmoid(targets * logits).mean()
+
+
+class SiglipHeads(nn.Module):
+    """The training-only parts of the image-text objective: the image projection, log-temperature and bias."""
+
+    def __init__(self, vision_dim: int, embed_dim: int, log_scale: float = math.log(10.0), bias: float = -10.0):
+        super().__init__()
+        self.image_proj = nn.Linear(vision_dim, embed_dim)
+        self.logit_scale = nn.Parameter(torch.tensor(float(log_scale)))
+        self.logit_bias = nn.Parameter(torch.tensor(float(bias)))
+
+
+def image_embeddings(vision: nn.Module, proj: nn.Module, pixels: torch.Tensor) -> torch.Tensor:
+    """L2-normalised ``proj(mean of last_hidden_state)`` of SigLIP-normalised ``(B, 3, S, S)`` pixels."""
+    tokens = vision(pixel_values=pixels).last_hidden_state
+    return fn.normalize(proj(tokens.mean(1)), dim=-1)
+
+
+def text_embeddings(text: nn.Module, ids: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    """L2-normalised ``pooler_output`` of ``SiglipTextModel`` on padded ids (``lab.pretrain.text``)."""
+    return fn.normalize(text(input_ids=ids, attention_mask=mask).pooler_output, dim=-1)
+
+
+# --- dense heads --------------------------------------------------------------------------------------------------
+
+
+def majority(labels: torch.Tensor, patch: int, classes: int) -> torch.Tensor:
+    """``(B, H, W)`` integer labels -> ``(B, H/patch, W/patch)`` majority label of each patch (ties: lowest)."""
+    b, h, w = labels.shape
+    gh, gw = h // patch, w // patch
+    cell = (torch.arange(h) // patch)[:, None] * gw + (torch.arange(w) // patch)[None, :]  # (H, W)
+    cell = cell[None] + (torch.arange(b) * gh * gw)[:, None, None]
+    counts = torch.bincount((cell * classes + labels.long()).view(-1), minlength=b * gh * gw * classes)
+    return counts.view(b, gh, gw, classes).argmax(-1)
+
+
+def patch_targets(
+    category: torch.Tensor, colour: torch.Tensor, depth: torch.Tensor, patch: int
+) -> dict[str, torch.Tensor]:
+    """Per-patch targets from ``(B, H, W)`` maps: majority ``category`` / ``colour`` (long) and mean
+    ``log_depth`` (float), each ``(B, N)`` in row-major patch order (the order of the tower's patch tokens)."""
+    b = category.shape[0]
+    log_depth = fn.avg_pool2d(depth.float().clamp(min=MIN_DEPTH).log()[:, None], patch)[:, 0]
+    return {
+        "category": majority(category, patch, len(CATEGORIES) + 1).view(b, -1),
+        "colour": majority(colour, patch, len(COLOURS) + 1).view(b, -1),
+        "log_depth": log_depth.reshape(b, -1),
+    }
+
+
+class DenseHeads(nn.Module):
+    """Linear per-patch heads: category (``1 + len(CATEGORIES)``), colour (``1 + len(COLOURS)``), log-depth."""
+
+    def __init__(self, dim: int) -> None:
+        super().__init__()
+        self.category = nn.Linear(dim, len(CATEGORIES) + 1)
+        self.colour = nn.Linear(dim, len(COLOURS) + 1)
+        self.depth = nn.Linear(dim, 1)
+
+    def forward(self, patches: torch.Tensor) -> dict[str, torch.Tensor]:
+        """``(B, N, D)`` patch tokens -> logits ``(B, N, C)`` and ``log_depth`` ``(B, N)``."""
+        return {
+            "category": self.category(patches),
+            "colour": self.colour(patches),
+            "log_depth": self.depth(patches)[..., 0],
+        }
+
+
+def dense_losses(
+    pred: dict[str, torch.Tensor], target: dict[str, torch.Tensor], object_weight: float = 1.0
+) -> dict[str, torch.Tensor]:
+    """Mean per-patch losses: ``category`` / ``colour`` cross-entropy, ``depth`` L1 on log-depth.
+
+    Structure covers ~95 % of the patches of the lab's renders, so the cross-entropies weight a patch whose target
+    is an object (class > 0) by ``object_weight`` (a weighted mean; 1: plain cross-entropy).
+    """
+    out = {}
+    for key in ("category", "colour"):
+        t = target[key].flatten()
+        ce = fn.cross_entropy(pred[key].flatten(0, 1), t, reduction="none")
+        w = torch.where(t > 0, object_weight, 1.0)
+        out[key] = (ce * w).sum() / w.sum()
+    out["depth"] = fn.l1_loss(pred["log_depth"], target["log_depth"])
+    return out
+
+
+# --- DINO ---------------------------------------------------------------------------------------------------------
+
+
+class DinoHead(nn.Module):
+    """DINO's projection head: 3-layer MLP -> L2-normalised bottleneck -> cosine to ``prototypes`` (the
+    weight-normalised last layer with its gain fixed at 1)."""
+
+    def __init__(self, dim: int, hidden: int, bottleneck: int, prototypes: int) -> None:
+        super().__init__()
+        self.mlp = nn.Sequential(
+            nn.Linear(dim, hidden), nn.GELU(), nn.Linear(hidden, hidden), nn.GELU(), nn.Linear(hidden, bottleneck)
+        )
+        self.prototypes = nn.Parameter(torch.randn(prototypes, bottleneck) * 0.02)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return fn.normalize(self.mlp(x), dim=-1) @ fn.normalize(self.prototypes, dim=-1).T
+
+
+def dino_loss(
+    student: torch.Tensor, teacher: torch.Tensor, center: torch.Tensor, student_temp: float, teacher_temp: float
+) -> torch.Tensor:
+    """Cross-entropy of every student view to every other view's teacher distribution, averaged.
+
+    Args:
+        student / teacher: ``(V, B, K)`` head outputs of ``V`` views (teacher: no gradient).
+        center: ``(K,)`` running mean of the teacher's outputs (subtracted before sharpening).
+    """
+    t = fn.softmax((teacher.detach() - center) / teacher_temp, dim=-1)
+    s = fn.log_softmax(student / student_temp, dim=-1)
+    terms = [-(t[i] * s[j]).sum(-1).mean() for i in range(len(t)) for j in range(len(s)) if i != j]
+    return torch.stack(terms).mean()
+
+
+def entropies(teacher: torch.Tensor, center: torch.Tensor, teacher_temp: float) -> tuple[float, float]:
+    """Collapse monitors of teacher outputs ``(..., K)``: the mean per-sample entropy (-> 0 when sharp; log K
+    when uniform) and the entropy of the batch-mean distribution (-> 0 when every sample picks one prototype)."""
+    p = fn.softmax((teacher - center) / teacher_temp, dim=-1).flatten(0, -2)
+    per = -(p * p.clamp_min(1e-12).log()).sum(-1).mean()
+    m = p.mean(0)
+    return float(per), float(-(m * m.clamp_min(1e-12).log()).sum())

@@ -1,0 +1,702 @@
+"""Linear probes and caption retrieval: what the vision towers' features, as NavFoM sees them, know about a view.
+
+**Features.** A probe reads exactly what the policy reads: :meth:`lab.navfom.vision.VisionEncoder.pooled_features`
+(resize to the config's ``image_size``, each tower's own normalisation, patch grids resampled to ``patch_grid``,
+DINOv2 and SigLIP channels concatenated), taking the coarse ``coarse_grid x coarse_grid`` grid flattened row-major,
+token by token: 4 x (64 + 64) = 512 dims for the tiny shapes. Per-tower features are the same tokens restricted to
+one tower's channels (4 x 64 = 256 dims each).
+
+**Probes.** Multinomial logistic regression (one linear layer, cross-entropy), trained full batch with L-BFGS
+(float64, one torch thread) on standardised features (the training probe views' mean and std). The L2 weight
+decay is chosen from ``WEIGHT_DECAYS`` (strongest first, each fit warm-started from the last) by accuracy on a
+validation split of the *training* probe data (20 % of the scenes held out whole when there are at least two; else
+random views), then the probe is refitted on all the training probe data and scored once on the eval shards
+(held-out scenes). Tasks (labels from :func:`lab.pretrain.labels.shard_labels`, views where a label is -1 are
+left out of that task):
+
+- ``main_category``: the category covering the most pixels, accuracy over ``CATEGORIES``;
+- ``present``: which categories are in view (>= ``MIN_PIXELS`` pixels), one binary logistic output per category,
+  reported as the *mean per-category balanced accuracy* ((TPR + TNR) / 2, chance 0.5) over the categories with
+  both positive and negative eval views; every view counts;
+- ``nearest_colour`` / ``nearest_side``: colour and image third of the nearest object in view;
+- ``depth_bin``: the bin of the view's median depth (``DEPTH_BINS``), every view counts.
+
+The same views, labels and probe settings are used for random and pretrained towers: "random" is
+``NavFoMConfig.preset('tiny')`` with the towers drawn after ``torch.manual_seed(0)`` (:func:`build_vision`), as
+``NavFoM.from_preset`` seeds its random init; "pretrained" is the same preset with ``dinov2_path`` /
+``siglip_path``.
+
+**Retrieval.** Image-to-caption top-1 for the SigLIP tower with the text tower trained against it: the candidates
+are the *distinct* captions of the eval views; an image scores 1 when its own caption string scores highest.
+Any :class:`RetrievalModel` plugs in; :func:`load_retrieval` reads the ``towers/siglip_text`` layout
+(:class:`SiglipRetrieval`). Without a text tower the baseline is chance, 1 / number of distinct captions.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import re
+import time
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Literal, Protocol, runtime_checkable
+
+import numpy as np
+import torch
+from torch import nn
+
+from lab.pretrain.labels import CATEGORIES, COLOURS, DEPTH_BINS, SIDES, shard_labels
+
+if TYPE_CHECKING:
+    from lab.navfom.config import NavFoMConfig
+    from lab.navfom.vision import VisionEncoder
+
+Tower = Literal["both", "dinov2", "siglip"]
+TOWERS: tuple[Tower, ...] = ("both", "dinov2", "siglip")
+WEIGHT_DECAYS: tuple[float, ...] = (1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1.0)
+INIT_SEED = 0  # torch seed of the random towers (NavFoM.from_preset's default seed)
+PROBE_SEED = 1000  # corpus seed of the probe corpus rendered when a corpus has no eval shards
+Log = Callable[[str], None]
+
+
+def _quiet(_: str) -> None:
+    pass
+
+
+@contextmanager
+def torch_threads(n: int | None) -> Iterator[None]:
+    """Run with ``n`` torch intra-op threads (None: leave the setting), restoring the old count after. The probes
+    are small problems: on the lab's shared 2-core machines one thread fitted them 5-15x faster than two, and
+    ran the tiny towers 4x faster (OpenMP threads spin against the other jobs)."""
+    if n is None:
+        yield
+        return
+    old = torch.get_num_threads()
+    torch.set_num_threads(n)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(old)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Features
+
+
+def tiny_config(towers: str | Path | None = None) -> NavFoMConfig:
+    """The tiny preset: random towers (``towers=None``) or the ``towers/dinov2`` and ``towers/siglip``
+    ``save_pretrained`` directories."""
+    from lab.navfom.config import NavFoMConfig
+
+    if towers is None:
+        return NavFoMConfig.preset("tiny")
+    root = Path(towers)
+    return NavFoMConfig.preset("tiny", dinov2_path=str(root / "dinov2"), siglip_path=str(root / "siglip"))
+
+
+def has_towers(towers: str | Path | None) -> bool:
+    """Whether ``towers`` holds both vision towers (``dinov2/config.json`` and ``siglip/config.json``)."""
+    return towers is not None and all((Path(towers) / t / "config.json").is_file() for t in ("dinov2", "siglip"))
+
+
+def build_vision(config: NavFoMConfig, seed: int = INIT_SEED) -> VisionEncoder:
+    """NavFoM's own :class:`VisionEncoder` (projector unused), in eval mode. Random towers are drawn right after
+    ``torch.manual_seed(seed)`` (the caller's global RNG is left untouched); loaded ones ignore the seed."""
+    from lab.navfom.vision import VisionEncoder
+
+    with torch.random.fork_rng(devices=[]):
+        torch.manual_seed(seed)
+        return VisionEncoder(config, out_dim=8).eval()
+
+
+def coarse_features(encoder: VisionEncoder, images: np.ndarray, batch_size: int = 64, log: Log = _quiet) -> np.ndarray:
+    """The coarse pooled features NavFoM caches for uint8 ``(N, H, W, 3)`` images: float32 ``(N, coarse_grid**2,
+    C_dino + C_siglip)``."""
+    out = []
+    with torch.no_grad():
+        for start in range(0, len(images), batch_size):
+            _, coarse = encoder.pooled_features(np.ascontiguousarray(images[start : start + batch_size]))
+            out.append(coarse.float().cpu().numpy())
+            done = min(start + batch_size, len(images))
+            if done == len(images) or (done // batch_size) % 8 == 0:
+                log(f"  features {done}/{len(images)}")
+    if not out:
+        tokens, dim = encoder.config.coarse_grid**2, encoder.feat_dim
+        return np.zeros((0, tokens, dim), np.float32)
+    return np.concatenate(out)
+
+
+def split_towers(coarse: np.ndarray, dino_dim: int) -> dict[Tower, np.ndarray]:
+    """Flattened probe features of both towers and of each alone from ``(N, T, C_dino + C_siglip)`` coarse
+    features: ``{"both": (N, T * C), "dinov2": (N, T * C_dino), "siglip": (N, T * C_siglip)}``."""
+    n = len(coarse)
+    return {
+        "both": coarse.reshape(n, -1),
+        "dinov2": np.ascontiguousarray(coarse[:, :, :dino_dim]).reshape(n, -1),
+        "siglip": np.ascontiguousarray(coarse[:, :, dino_dim:]).reshape(n, -1),
+    }
+
+
+def tower_feature_sets(
+    encoder_config: NavFoMConfig | VisionEncoder, images: np.ndarray, batch_size: int = 64, log: Log = _quiet
+) -> dict[Tower, np.ndarray]:
+    """Probe features of every tower set from one pass through the towers (:func:`split_towers`)."""
+    from lab.navfom.vision import VisionEncoder
+
+    encoder = encoder_config if isinstance(encoder_config, VisionEncoder) else build_vision(encoder_config)
+    coarse = coarse_features(encoder, images, batch_size, log)
+    return split_towers(coarse, encoder.dino.config.hidden_size)
+
+
+def tower_features(
+    encoder_config: NavFoMConfig | VisionEncoder, images: np.ndarray, tower: Tower = "both", batch_size: int = 64
+) -> np.ndarray:
+    """The features a probe reads for each uint8 ``(N, H, W, 3)`` image: NavFoM's coarse pooled grid, flattened,
+    float32 ``(N, coarse_grid**2 * C)`` with ``C`` the channels of ``tower`` (``both``: 512 dims for tiny)."""
+    return tower_feature_sets(encoder_config, images, batch_size)[tower]
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Probes
+
+
+@dataclass(frozen=True)
+class ProbeTask:
+    """One probe: ``label`` is a key of :func:`shard_labels`; ``multilabel`` tasks read a ``(N, K)`` 0/1 array."""
+
+    name: str
+    title: str
+    num_classes: int
+    multilabel: bool = False
+    short: str = ""
+
+    @property
+    def metric(self) -> str:
+        return "mean balanced accuracy" if self.multilabel else "accuracy"
+
+
+TASKS: tuple[ProbeTask, ...] = (
+    ProbeTask("main_category", "main category in view", len(CATEGORIES), short="main category"),
+    ProbeTask("present", "categories present (mean balanced acc.)", len(CATEGORIES), multilabel=True, short="present*"),
+    ProbeTask("nearest_colour", "colour of the nearest object", len(COLOURS), short="nearest colour"),
+    ProbeTask("nearest_side", "side of the nearest object", len(SIDES), short="nearest side"),
+    ProbeTask("depth_bin", "median depth bin", len(DEPTH_BINS) + 1, short="depth bin"),
+)
+
+
+def task_rows(task: ProbeTask, labels: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Indices of the views ``task`` uses and their targets (class indices, or ``(n, K)`` 0/1 for multilabel)."""
+    y = labels[task.name]
+    if task.multilabel:
+        return np.arange(len(y)), y.astype(np.int64)
+    keep = np.nonzero(y >= 0)[0]
+    return keep, y[keep].astype(np.int64)
+
+
+@dataclass
+class LinearProbe:
+    """A fitted linear probe: standardisation, then ``x @ weight + bias``."""
+
+    mean: np.ndarray
+    std: np.ndarray
+    weight: np.ndarray  # (D, K)
+    bias: np.ndarray  # (K,)
+    multilabel: bool
+    weight_decay: float
+
+    def logits(self, x: np.ndarray) -> np.ndarray:
+        return ((np.asarray(x, np.float64) - self.mean) / self.std) @ self.weight + self.bias
+
+    def predict(self, x: np.ndarray) -> np.ndarray:
+        """Class indices ``(N,)``, or 0/1 ``(N, K)`` for a multilabel probe."""
+        z = self.logits(x)
+        return (z > 0).astype(np.int64) if self.multilabel else z.argmax(1)
+
+
+def balanced_accuracy(pred: np.ndarray, y: np.ndarray) -> float:
+    """Mean over the columns with both classes in ``y`` of ``(TPR + TNR) / 2``; nan when there is none."""
+    pos, neg = y == 1, y == 0
+    ok = pos.any(0) & neg.any(0)
+    if not ok.any():
+        return math.nan
+    tpr = ((pred == 1) & pos).sum(0)[ok] / pos.sum(0)[ok]
+    tnr = ((pred == 0) & neg).sum(0)[ok] / neg.sum(0)[ok]
+    return float(np.mean((tpr + tnr) / 2))
+
+
+def score(pred: np.ndarray, y: np.ndarray, multilabel: bool) -> float:
+    """Accuracy, or mean balanced accuracy for multilabel targets; nan for no views."""
+    if len(y) == 0:
+        return math.nan
+    return balanced_accuracy(pred, y) if multilabel else float(np.mean(pred == y))
+
+
+def _lbfgs(
+    x: torch.Tensor, y: torch.Tensor, k: int, multilabel: bool, wd: float, max_iter: int, init: nn.Linear | None
+) -> nn.Linear:
+    layer = nn.Linear(x.shape[1], k, dtype=x.dtype)
+    with torch.no_grad():
+        if init is None:
+            layer.weight.zero_()
+            layer.bias.zero_()
+        else:  # warm start (the weight-decay path)
+            layer.weight.copy_(init.weight)
+            layer.bias.copy_(init.bias)
+    opt = torch.optim.LBFGS(
+        layer.parameters(),
+        lr=1.0,
+        max_iter=max_iter,
+        history_size=20,
+        tolerance_grad=1e-5,
+        tolerance_change=1e-9,
+        line_search_fn="strong_wolfe",
+    )
+    loss_fn = nn.BCEWithLogitsLoss() if multilabel else nn.CrossEntropyLoss()
+    target = y.to(x.dtype) if multilabel else y
+
+    def closure() -> torch.Tensor:
+        opt.zero_grad()
+        loss = loss_fn(layer(x), target) + 0.5 * wd * layer.weight.pow(2).sum()
+        loss.backward()
+        return loss
+
+    opt.step(closure)
+    return layer
+
+
+def _standardise(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    if not len(x):
+        return np.zeros(x.shape[1]), np.ones(x.shape[1])
+    return x.mean(0, dtype=np.float64), np.maximum(x.std(0, dtype=np.float64), 1e-6)
+
+
+def validation_split(n: int, groups: np.ndarray | None, fraction: float, seed: int) -> np.ndarray:
+    """A boolean validation mask over ``n`` views: whole groups (scenes) when there are at least two, else
+    random views; at least one view on each side when ``n >= 2``."""
+    rng = np.random.default_rng(seed)
+    if groups is not None and len(np.unique(groups)) >= 2:
+        uniq = np.unique(groups)
+        n_val = min(max(1, round(fraction * len(uniq))), len(uniq) - 1)
+        return np.isin(groups, rng.choice(uniq, n_val, replace=False))
+    mask = np.zeros(n, bool)
+    if n >= 2:
+        mask[rng.choice(n, min(max(1, round(fraction * n)), n - 1), replace=False)] = True
+    return mask
+
+
+def fit_probe(
+    x: np.ndarray,
+    y: np.ndarray,
+    num_classes: int,
+    *,
+    multilabel: bool = False,
+    groups: np.ndarray | None = None,
+    weight_decays: Sequence[float] = WEIGHT_DECAYS,
+    val_fraction: float = 0.2,
+    seed: int = 0,
+    max_iter: int = 200,
+    threads: int | None = 1,
+) -> LinearProbe:
+    """A linear probe of ``y`` on ``x`` (module docstring): weight decay chosen on a validation split of these
+    training views (``groups``: scene ids, held out whole), then refitted on all of them.
+
+    Args:
+        x: ``(N, D)`` features.
+        y: ``(N,)`` class indices in ``[0, num_classes)``, or ``(N, num_classes)`` 0/1 when ``multilabel``.
+        num_classes: K outputs (classes absent from ``y`` are never predicted, but the head keeps them).
+        threads: torch threads while fitting (:func:`torch_threads`; one is fastest for problems this small).
+    """
+    with torch_threads(threads):
+        return _fit_probe(x, y, num_classes, multilabel, groups, weight_decays, val_fraction, seed, max_iter)
+
+
+def _fit_probe(
+    x: np.ndarray,
+    y: np.ndarray,
+    num_classes: int,
+    multilabel: bool,
+    groups: np.ndarray | None,
+    weight_decays: Sequence[float],
+    val_fraction: float,
+    seed: int,
+    max_iter: int,
+) -> LinearProbe:
+    x = np.asarray(x, np.float64)
+    y = np.asarray(y, np.int64)
+    mean, std = _standardise(x)
+    xs = torch.as_tensor((x - mean) / std, dtype=torch.float64)
+    yt = torch.as_tensor(y)
+    wds = sorted(weight_decays, reverse=True)  # strongest first: a tie keeps the more regularised probe
+    best_wd, init = wds[0], None
+    val = validation_split(len(x), groups, val_fraction, seed)
+    if len(wds) > 1 and val.any() and (~val).any():
+        tr, va = torch.as_tensor(~val), torch.as_tensor(val)
+        best, prev = -math.inf, None
+        for wd in wds:  # the regularisation path, each fit warm-started from the last
+            prev = _lbfgs(xs[tr], yt[tr], num_classes, multilabel, wd, max_iter, prev)
+            with torch.no_grad():
+                z = prev(xs[va]).numpy()
+            acc = score((z > 0).astype(np.int64) if multilabel else z.argmax(1), y[val], multilabel)
+            acc = -1.0 if math.isnan(acc) else acc
+            if acc > best + 1e-9:
+                best, best_wd, init = acc, wd, prev
+    layer = _lbfgs(xs, yt, num_classes, multilabel, best_wd, max_iter, init)
+    weight, bias = layer.weight.detach().numpy().T.copy(), layer.bias.detach().numpy().copy()
+    return LinearProbe(mean, std, weight, bias, multilabel, best_wd)
+
+
+def majority_score(task: ProbeTask, y_train: np.ndarray, y_eval: np.ndarray) -> float:
+    """What a constant guess scores: the most frequent training class (multilabel: 0.5, the balanced-accuracy
+    chance level)."""
+    if len(y_eval) == 0:
+        return math.nan
+    if task.multilabel:
+        return 0.5
+    guess = int(np.bincount(y_train, minlength=task.num_classes).argmax()) if len(y_train) else 0
+    return float(np.mean(y_eval == guess))
+
+
+def run_probes(
+    train_features: dict[str, np.ndarray],
+    train_labels: dict[str, np.ndarray],
+    eval_features: dict[str, np.ndarray],
+    eval_labels: dict[str, np.ndarray],
+    *,
+    groups: np.ndarray | None = None,
+    tasks: Sequence[ProbeTask] = TASKS,
+    seed: int = 0,
+    log: Log = _quiet,
+    **fit_kwargs: Any,
+) -> dict[str, dict[str, Any]]:
+    """Fit and score every task on every feature set (same views, same settings for each).
+
+    Returns:
+        ``{task: {"n_train", "n_eval", "majority", "accuracy": {set: float}, "weight_decay": {set: float}}}``
+        (accuracy nan where a task has no training or no eval views).
+    """
+    out: dict[str, dict[str, Any]] = {}
+    for task in tasks:
+        i_tr, y_tr = task_rows(task, train_labels)
+        i_ev, y_ev = task_rows(task, eval_labels)
+        row: dict[str, Any] = {
+            "n_train": len(i_tr),
+            "n_eval": len(i_ev),
+            "majority": majority_score(task, y_tr, y_ev),
+            "accuracy": {},
+            "weight_decay": {},
+        }
+        for name, feats in train_features.items():
+            if len(i_tr) == 0 or len(i_ev) == 0:
+                row["accuracy"][name], row["weight_decay"][name] = math.nan, math.nan
+                continue
+            g = groups[i_tr] if groups is not None else None
+            probe = fit_probe(
+                feats[i_tr], y_tr, task.num_classes, multilabel=task.multilabel, groups=g, seed=seed, **fit_kwargs
+            )
+            row["accuracy"][name] = score(probe.predict(eval_features[name][i_ev]), y_ev, task.multilabel)
+            row["weight_decay"][name] = probe.weight_decay
+        log(f"  {task.name}: " + ", ".join(f"{k} {v:.3f}" for k, v in row["accuracy"].items()))
+        out[task.name] = row
+    return out
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Probe data
+
+
+@dataclass
+class ProbeViews:
+    """Views of some shards with their labels: ``rgb`` uint8 ``(N, S, S, 3)``, ``labels`` (``shard_labels``),
+    ``caption`` / ``kind`` str ``(N,)``, ``scene`` int64 ``(N,)`` (scene seeds, the groups of a validation
+    split)."""
+
+    rgb: np.ndarray
+    labels: dict[str, np.ndarray]
+    caption: np.ndarray
+    kind: np.ndarray
+    scene: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.rgb)
+
+
+def load_views(paths: Sequence[str | Path], max_views: int | None = None, seed: int = 0) -> ProbeViews:
+    """Views of ``paths`` with their labels: all of them, or ``max_views`` drawn uniformly (seeded) across the
+    shards, in shard order."""
+    counts = []
+    for p in paths:
+        with np.load(p, allow_pickle=False) as z:
+            counts.append(len(z["caption"]))
+    total = sum(counts)
+    take = np.arange(total)
+    if max_views is not None and total > max_views:
+        take = np.sort(np.random.default_rng(seed).choice(total, max_views, replace=False))
+    parts: dict[str, list] = {k: [] for k in ("rgb", "caption", "kind", "scene")}
+    labels: list[dict[str, np.ndarray]] = []
+    offset = 0
+    for p, n in zip(paths, counts, strict=True):
+        idx = take[(take >= offset) & (take < offset + n)] - offset
+        offset += n
+        if not len(idx):
+            continue
+        with np.load(p, allow_pickle=False) as z:
+            shard = {k: z[k][idx] for k in ("rgb", "depth", "category", "colour", "instance", "caption")}
+            shard["kind"], shard["scene_seed"] = z["kind"][idx], z["scene_seed"][idx]
+        labels.append(shard_labels(shard))
+        parts["rgb"].append(shard["rgb"])
+        parts["caption"].append(shard["caption"])
+        parts["kind"].append(shard["kind"])
+        parts["scene"].append(shard["scene_seed"])
+    if not labels:
+        empty = shard_labels({k: np.zeros((0, 1, 1)) for k in ("rgb", "depth", "category", "colour", "instance")})
+        return ProbeViews(np.zeros((0, 1, 1, 3), np.uint8), empty, np.zeros(0, str), np.zeros(0, str), np.zeros(0))
+    return ProbeViews(
+        np.concatenate(parts["rgb"]),
+        {k: np.concatenate([lab[k] for lab in labels]) for k in labels[0]},
+        np.concatenate(parts["caption"]),
+        np.concatenate(parts["kind"]),
+        np.concatenate(parts["scene"]).astype(np.int64),
+    )
+
+
+def probe_corpus_specs(seed: int = PROBE_SEED, image_size: int = 128) -> list[Any]:
+    """The small probe corpus rendered when a corpus has no eval shards: every scene kind, 2 train shards
+    (4 scenes x 40 views a kind each: 1280 views) and 1 eval shard (640 views), corpus seed ``seed``."""
+    from lab.pretrain.corpus import KINDS, ShardSpec
+
+    train = [ShardSpec("train", i, seed, KINDS, 4, 40, image_size) for i in range(2)]
+    return [*train, ShardSpec("eval", 0, seed, KINDS, 4, 40, image_size)]
+
+
+def ensure_probe_corpus(cache: str | Path, specs: Sequence[Any] | None = None, log: Log = _quiet) -> Path:
+    """Render the missing shards of the probe corpus (``probe_corpus_specs``) into a directory of ``cache``
+    named by the specs' hash, so a changed corpus never reuses stale shards; returns that directory."""
+    from lab.pretrain.corpus import check_held_out, write_shard
+
+    specs = list(specs if specs is not None else probe_corpus_specs())
+    check_held_out(specs)
+    tag = hashlib.sha256(repr(specs).encode()).hexdigest()[:10]
+    root = Path(cache) / f"probe-{tag}"
+    root.mkdir(parents=True, exist_ok=True)
+    todo = [s for s in specs if not (root / s.name).is_file()]
+    for k, spec in enumerate(todo, 1):
+        t0 = time.perf_counter()
+        log(f"rendering probe shard {spec.name} ({k}/{len(todo)}: {len(spec.kinds) * spec.scenes * spec.views} views)")
+        write_shard(spec, root)
+        log(f"  {spec.name} in {time.perf_counter() - t0:.0f} s")
+    return root
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Retrieval
+
+
+@runtime_checkable
+class RetrievalModel(Protocol):
+    """An image-text model: both encoders return L2-normalised ``(N, D)`` float arrays in one space."""
+
+    def encode_images(self, images: np.ndarray) -> np.ndarray: ...
+
+    def encode_texts(self, texts: list[str]) -> np.ndarray: ...
+
+
+@dataclass(frozen=True)
+class WordTokenizer:
+    """The text tower's word vocabulary (``tokenizer.json``: ``{"vocab": [...], "max_length", "pad", "unk",
+    "eos"}``). A word's id is its index in ``vocab`` (the entries at ``pad`` / ``unk`` / ``eos`` are those tokens'
+    placeholders). A caption is lower-cased and split on spaces and commas; unknown words are ``unk``; the ids
+    are cut to ``max_length - 1``, ``eos`` is appended, and the row is right-padded with ``pad`` to exactly
+    ``max_length`` (SigLIP's text pooler reads the last position); the attention mask is 1 on words and eos."""
+
+    vocab: tuple[str, ...]
+    max_length: int
+    pad: int = 0
+    unk: int = 1
+    eos: int = 2
+    index: dict[str, int] = field(default_factory=dict, compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        specials = {self.pad, self.unk, self.eos}
+        self.index.update({w: i for i, w in enumerate(self.vocab) if i not in specials})
+
+    @classmethod
+    def from_file(cls, path: str | Path) -> WordTokenizer:
+        d = json.loads(Path(path).read_text())
+        return cls(
+            tuple(d["vocab"]), int(d["max_length"]), int(d.get("pad", 0)), int(d.get("unk", 1)), int(d.get("eos", 2))
+        )
+
+    @staticmethod
+    def words(text: str) -> list[str]:
+        return [w for w in re.split(r"[ ,]+", text.lower()) if w]
+
+    def encode(self, texts: Sequence[str]) -> tuple[torch.Tensor, torch.Tensor]:
+        """``input_ids`` and ``attention_mask``, int64 ``(M, max_length)``."""
+        ids = torch.full((len(texts), self.max_length), self.pad, dtype=torch.long)
+        mask = torch.zeros((len(texts), self.max_length), dtype=torch.long)
+        for r, text in enumerate(texts):
+            row = [*[self.index.get(w, self.unk) for w in self.words(text)][: self.max_length - 1], self.eos]
+            ids[r, : len(row)] = torch.tensor(row)
+            mask[r, : len(row)] = 1
+        return ids, mask
+
+
+@dataclass
+class SiglipRetrieval:
+    """The SigLIP vision tower with its trained text tower (:func:`load_retrieval`).
+
+    Image embedding: uint8 images resized to the vision tower's ``image_size`` (NavFoM's ``to_pixels``),
+    normalised to [-1, 1], ``last_hidden_state`` averaged over all tokens, ``image_proj``, L2 norm. Text
+    embedding: ``SiglipTextModel(input_ids, attention_mask).pooler_output``, L2 norm. Scores (SigLIP's):
+    ``exp(logit_scale) * cos + logit_bias``; top-1 only needs the cosine.
+    """
+
+    vision: Any  # SiglipVisionModel
+    text: Any  # SiglipTextModel
+    tokenizer: WordTokenizer
+    image_proj: nn.Linear
+    logit_scale: float = 0.0
+    logit_bias: float = 0.0
+    batch_size: int = 64
+
+    def encode_images(self, images: np.ndarray) -> np.ndarray:
+        from lab.navfom.vision import SIGLIP_MEAN, SIGLIP_STD, to_pixels
+
+        mean = torch.tensor(SIGLIP_MEAN).view(1, 3, 1, 1)
+        std = torch.tensor(SIGLIP_STD).view(1, 3, 1, 1)
+        out = []
+        with torch.no_grad():
+            for s in range(0, len(images), self.batch_size):
+                x = to_pixels(
+                    np.ascontiguousarray(images[s : s + self.batch_size]), self.vision.config.image_size, "cpu"
+                )
+                h = self.vision(pixel_values=(x - mean) / std).last_hidden_state.mean(1)
+                out.append(nn.functional.normalize(self.image_proj(h), dim=-1).numpy())
+        return np.concatenate(out) if out else np.zeros((0, self.image_proj.out_features), np.float32)
+
+    def encode_texts(self, texts: list[str]) -> np.ndarray:
+        out = []
+        with torch.no_grad():
+            for s in range(0, len(texts), self.batch_size):
+                ids, mask = self.tokenizer.encode(texts[s : s + self.batch_size])
+                pooled = self.text(input_ids=ids, attention_mask=mask).pooler_output
+                out.append(nn.functional.normalize(pooled, dim=-1).numpy())
+        return np.concatenate(out) if out else np.zeros((0, self.image_proj.out_features), np.float32)
+
+    def scores(self, image_emb: np.ndarray, text_emb: np.ndarray) -> np.ndarray:
+        """SigLIP logits ``(N, M)``."""
+        return math.exp(self.logit_scale) * (image_emb @ text_emb.T) + self.logit_bias
+
+
+TEXT_FILES = ("config.json", "tokenizer.json", "heads.safetensors")
+
+
+def has_text_tower(text_dir: str | Path | None) -> bool:
+    return text_dir is not None and all((Path(text_dir) / f).is_file() for f in TEXT_FILES)
+
+
+def load_retrieval(text_dir: str | Path, siglip_dir: str | Path) -> SiglipRetrieval:
+    """The retrieval model of ``text_dir`` (a ``SiglipTextModel`` ``save_pretrained`` directory plus
+    ``tokenizer.json`` and ``heads.safetensors`` with ``image_proj.weight`` ``(D, C_siglip)``, ``image_proj.bias``
+    ``(D,)``, ``logit_scale`` and ``logit_bias`` (scalars or one-element; the scale is a log, as SigLIP's)) and
+    the SigLIP vision tower of ``siglip_dir``. Local files only."""
+    from safetensors.torch import load_file
+    from transformers import SiglipTextModel, SiglipVisionModel
+
+    text_dir = Path(text_dir)
+    text = SiglipTextModel.from_pretrained(str(text_dir), local_files_only=True).eval()
+    vision = SiglipVisionModel.from_pretrained(str(siglip_dir), local_files_only=True).eval()
+    heads = load_file(str(text_dir / "heads.safetensors"))
+    w = heads["image_proj.weight"].float()
+    proj = nn.Linear(w.shape[1], w.shape[0])
+    with torch.no_grad():
+        proj.weight.copy_(w)
+        proj.bias.copy_(heads["image_proj.bias"].float())
+    return SiglipRetrieval(
+        vision,
+        text,
+        WordTokenizer.from_file(text_dir / "tokenizer.json"),
+        proj.eval(),
+        float(heads["logit_scale"].float().reshape(-1)[0]),
+        float(heads["logit_bias"].float().reshape(-1)[0]),
+    )
+
+
+def retrieval_top1(image_emb: np.ndarray, text_emb: np.ndarray, targets: np.ndarray) -> float:
+    """Share of images whose highest-scoring text (cosine; the first on ties) is ``targets[i]``."""
+    if len(image_emb) == 0:
+        return math.nan
+    return float(np.mean((np.asarray(image_emb) @ np.asarray(text_emb).T).argmax(1) == np.asarray(targets)))
+
+
+def caption_retrieval(model: RetrievalModel, images: np.ndarray, captions: Sequence[str]) -> dict[str, float]:
+    """Image-to-caption top-1 over the distinct ``captions``: ``{"top1", "chance", "n_images", "n_captions"}``."""
+    distinct, targets = np.unique(np.asarray(captions, dtype=str), return_inverse=True)
+    top1 = retrieval_top1(model.encode_images(images), model.encode_texts(list(distinct)), targets)
+    return {"top1": top1, "chance": 1.0 / max(len(distinct), 1), "n_images": len(images), "n_captions": len(distinct)}
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# The whole evaluation
+
+
+def evaluate(
+    train: ProbeViews,
+    held_out: ProbeViews,
+    towers: str | Path | None = None,
+    *,
+    text_dir: str | Path | None = None,
+    retrieval: RetrievalModel | None = None,
+    batch_size: int = 64,
+    seed: int = 0,
+    threads: int | None = 1,
+    log: Log = _quiet,
+    **fit_kwargs: Any,
+) -> dict[str, Any]:
+    """Probe random towers and, when ``towers`` holds them, pretrained ones on the same views; caption retrieval
+    with ``retrieval`` or the text tower of ``text_dir`` (default ``towers/siglip_text``). ``fit_kwargs`` go to
+    :func:`fit_probe` (``weight_decays``, ``max_iter``, ...); ``threads``: torch threads while it runs
+    (:func:`torch_threads`).
+
+    Returns:
+        ``{"n_train", "n_eval", "random": run_probes(...), "pretrained": run_probes(...) | None,
+        "retrieval": {"top1": float | None, "chance", "n_images", "n_captions"}, "seconds": {...}}``.
+    """
+    with torch_threads(threads):
+        out: dict[str, Any] = {"n_train": len(train), "n_eval": len(held_out), "seconds": {}}
+        setups: list[tuple[str, str | Path | None]] = [("random", None)]
+        if has_towers(towers):
+            setups.append(("pretrained", towers))
+        else:
+            out["pretrained"] = None
+        for name, root in setups:
+            t0 = time.perf_counter()
+            log(f"{name} towers: features of {len(train)} train + {len(held_out)} eval views")
+            encoder = build_vision(tiny_config(root))
+            f_tr = tower_feature_sets(encoder, train.rgb, batch_size, log)
+            f_ev = tower_feature_sets(encoder, held_out.rgb, batch_size, log)
+            del encoder
+            t1 = time.perf_counter()
+            log(f"{name} towers: probes")
+            out[name] = run_probes(
+                f_tr, train.labels, f_ev, held_out.labels, groups=train.scene, seed=seed, log=log, **fit_kwargs
+            )
+            out["seconds"][name] = {"features": t1 - t0, "probes": time.perf_counter() - t1}
+        distinct = len(np.unique(held_out.caption))
+        rec: dict[str, Any] = {"top1": None, "chance": 1.0 / max(distinct, 1), "n_images": len(held_out)}
+        rec["n_captions"] = distinct
+        if retrieval is None and towers is not None:
+            text_dir = text_dir if text_dir is not None else Path(towers) / "siglip_text"
+            if has_text_tower(text_dir) and has_towers(towers):
+                retrieval = load_retrieval(text_dir, Path(towers) / "siglip")
+        if retrieval is not None and len(held_out):
+            t0 = time.perf_counter()
+            log(f"caption retrieval: {len(held_out)} images x {distinct} distinct captions")
+            rec.update(caption_retrieval(retrieval, held_out.rgb, list(held_out.caption)))
+            out["seconds"]["retrieval"] = time.perf_counter() - t0
+        out["retrieval"] = rec
+        return out

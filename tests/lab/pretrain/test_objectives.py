@@ -1,0 +1,117 @@
+"""Pretraining objectives, tokenizer and augmentation on hand-made inputs."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import torch
+from torch.nn import functional as fn
+
+from lab.pretrain.augment import crop_flip, draw, jitter
+from lab.pretrain.captions import WORDS
+from lab.pretrain.config import AugmentSection
+from lab.pretrain.objectives import caption_targets, dino_loss, majority, patch_targets, sigmoid_loss
+from lab.pretrain.text import SPECIALS, WordTokenizer, swap_sides
+
+
+def test_sigmoid_loss_counts_identical_captions_as_positives():
+    captions = ["a red chair ahead", "an empty road", "a red chair ahead"]
+    targets = caption_targets(captions)
+    assert targets.tolist() == [[1, -1, 1], [-1, 1, -1], [1, -1, 1]]
+    e1, e2 = torch.eye(3)[0], torch.eye(3)[1]
+    img = torch.stack([e1, e2, e1])
+    txt = torch.stack([e1, e2, e1])
+    # logits = 10 * cos - 5: +5 on the same-caption pairs (cos 1), -5 elsewhere (cos 0); every pair is right,
+    # so each of the 9 terms is -log sigmoid(5) = log(1 + e^-5)
+    loss = sigmoid_loss(img, txt, torch.tensor(math.log(10.0)), torch.tensor(-5.0), targets)
+    assert float(loss) == pytest.approx(math.log1p(math.exp(-5.0)), rel=1e-6)
+    # with diagonal-only labels the two off-diagonal "a red chair ahead" pairs would be wrong: log(1 + e^5) each
+    diag = torch.eye(3) * 2 - 1
+    loss_diag = sigmoid_loss(img, txt, torch.tensor(math.log(10.0)), torch.tensor(-5.0), diag)
+    expected = (7 * math.log1p(math.exp(-5.0)) + 2 * math.log1p(math.exp(5.0))) / 9
+    assert float(loss_diag) == pytest.approx(expected, rel=1e-6)
+
+
+def test_sigmoid_loss_is_the_mean_over_all_pairs():
+    g = torch.Generator().manual_seed(0)
+    img = fn.normalize(torch.randn(4, 8, generator=g), dim=-1)
+    txt = fn.normalize(torch.randn(4, 8, generator=g), dim=-1)
+    targets = caption_targets(["x", "y", "x", "z"])
+    t, b = 1.3, -2.0
+    total = 0.0
+    for i in range(4):
+        for j in range(4):
+            logit = math.exp(t) * float(img[i] @ txt[j]) + b
+            total += math.log1p(math.exp(-float(targets[i, j]) * logit))
+    assert float(sigmoid_loss(img, txt, torch.tensor(t), torch.tensor(b), targets)) == pytest.approx(total / 16)
+
+
+def test_tokenizer_round_trip_and_padding(tmp_path):
+    tok = WordTokenizer(max_length=40)
+    assert tok.vocab == [*SPECIALS, *WORDS] and tok.vocab_size == 3 + len(WORDS)
+    text = "A large red sofa on the left, a blue tv stand ahead and a lamp on the right, in the living room"
+    ids = tok.encode(text)
+    assert ids[-1] == tok.eos_id and tok.unk_id not in ids
+    assert tok.decode(ids) == " ".join(WordTokenizer.split(text)) == text.lower().replace(",", "")
+    batch, mask = tok([text, "an empty road"])
+    assert batch.shape == mask.shape == (2, 40)
+    assert mask[1].tolist() == [1, 1, 1, 1] + [0] * 36 and batch[1, 4:].tolist() == [tok.pad_id] * 36
+    assert tok.decode(batch[1]) == "an empty road"
+    assert tok.encode("a zebra") == [tok.index["a"], tok.unk_id, tok.eos_id]
+    short = WordTokenizer(max_length=4)
+    assert short.encode(text) == [short.index[w] for w in ("a", "large", "red")] + [short.eos_id]
+    again = WordTokenizer.load(tok.save(tmp_path))
+    assert again.vocab == tok.vocab and again.max_length == 40 and again.encode(text) == ids
+
+
+def test_flipped_captions_swap_sides():
+    assert swap_sides("a red chair on the left and a lamp on the right") == (
+        "a red chair on the right and a lamp on the left"
+    )
+    assert swap_sides("a bookshelf ahead") == "a bookshelf ahead"
+
+
+def test_patch_targets_take_each_patch_majority_and_mean_log_depth():
+    cat = torch.zeros(1, 16, 16, dtype=torch.long)
+    cat[0, :5, :8] = 3  # 40 of the top-left patch's 64 pixels
+    cat[0, :4, 8:] = 2  # a 32 / 32 tie in the top-right patch: the lower label (0) wins
+    col = torch.zeros_like(cat)
+    col[0, 8:, 8:] = 5
+    depth = torch.ones(1, 16, 16)
+    depth[0, 8:, :8] = math.e**2
+    t = patch_targets(cat, col, depth, 8)
+    assert t["category"].tolist() == [[3, 0, 0, 0]]  # row-major patch order, as the tower's tokens
+    assert t["colour"].tolist() == [[0, 0, 0, 5]]
+    assert t["log_depth"][0].tolist() == pytest.approx([0.0, 0.0, 2.0, 0.0])
+    assert majority(torch.tensor([[[1, 1], [2, 0]]]), 2, 3).tolist() == [[[1]]]
+
+
+def test_dino_loss_by_hand():
+    student = torch.tensor([[[1.0, 0.0]], [[0.0, 1.0]]])  # (V=2, B=1, K=2)
+    teacher = torch.tensor([[[0.0, 2.0]], [[2.0, 0.0]]])
+    center = torch.tensor([0.5, 0.5])
+    ts, tt = 0.5, 1.0
+    p = [fn.softmax((teacher[v, 0] - center) / tt, -1) for v in range(2)]
+    logq = [fn.log_softmax(student[v, 0] / ts, -1) for v in range(2)]
+    expected = 0.5 * (-(p[0] * logq[1]).sum() - (p[1] * logq[0]).sum())
+    assert float(dino_loss(student, teacher, center, ts, tt)) == pytest.approx(float(expected))
+
+
+def test_crop_and_flip_move_labels_with_the_image():
+    aug = AugmentSection(crop_scale=(0.5, 0.5), crop_ratio=(1.0, 1.0), flip=True, brightness=0, contrast=0)
+    aug = aug.model_copy(update={"saturation": 0.0})
+    d = draw(np.random.default_rng(3), 8, aug)
+    assert d.flip.any() and not d.flip.all()
+    labels = torch.arange(32 * 32, dtype=torch.float32).view(1, 1, 32, 32).expand(8, 3, 32, 32).contiguous()
+    out = crop_flip(labels, d, mode="nearest")
+    assert set(out.unique().tolist()) <= set(labels.unique().tolist())  # nearest: labels stay labels
+    cols = out[:, 0, 0, :] % 32  # the column index of each output pixel in the source
+    for i in range(8):
+        step = torch.diff(cols[i])
+        assert (step <= 0).all() if d.flip[i] else (step >= 0).all()
+    again = draw(np.random.default_rng(3), 8, aug)
+    assert torch.equal(again.theta, d.theta)  # stateless: the same generator seed, the same views
+    x = torch.rand(8, 3, 32, 32)
+    assert torch.allclose(jitter(x, d), x, atol=1e-6)  # no jitter configured
