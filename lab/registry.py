@@ -1,21 +1,28 @@
 """Registries of components keyed by the config's ``type`` string.
 
-A registry maps a key either to an object (filled by the :meth:`Registry.register` decorator when its module
-is imported) or to a lazy ``"module:attr"`` entry point, so heavy backends are imported only when chosen.
-Imports nothing of ours.
+One registration carries everything the lab needs of a component: its key, its config section and its
+factory, each as an object or as a lazy ``"module:attr"`` entry point::
+
+    ROBOTS.add("wheeled", config="robots.wheeled.config:WheeledRobotConfig",
+               factory="robots.wheeled.robot:WheeledRobot")
+
+The experiment schema builds its tagged unions from :meth:`Registry.configs` (importing only the light config
+modules), and the runner builds components with :meth:`Registry.get` (importing the backend when it is
+chosen). A config class's ``type`` literal must equal its key. Imports nothing of ours.
 """
 
 from __future__ import annotations
 
 import importlib
 from collections.abc import Callable
-from typing import Generic, TypeVar
+from dataclasses import dataclass
+from typing import Any, Generic, TypeVar
 
 T = TypeVar("T")
 
 
 class DuplicateKeyError(KeyError):
-    """A key was registered twice for different objects."""
+    """A key was registered twice."""
 
 
 class UnknownKeyError(KeyError):
@@ -25,54 +32,74 @@ class UnknownKeyError(KeyError):
         return str(self.args[0])
 
 
+class RegistrationError(TypeError):
+    """A registration whose config class does not declare the key it is registered under."""
+
+
+@dataclass
+class _Entry:
+    factory: Any  # an object or a "module:attr" entry point
+    config: Any
+
+
+def _load(ref: Any) -> Any:
+    if not isinstance(ref, str):
+        return ref
+    module, _, attr = ref.partition(":")
+    return getattr(importlib.import_module(module), attr)
+
+
 class Registry(Generic[T]):
-    """A named registry of component factories of one kind (scene, robot, controller, policy, task)."""
+    """A named registry of the components of one kind (scene, robot, controller, policy, task).
 
-    def __init__(self, kind: str) -> None:
+    Args:
+        kind: what the registry holds, for messages ("robot").
+        default: the key a config section without ``type`` means.
+    """
+
+    def __init__(self, kind: str, default: str | None = None) -> None:
         self.kind = kind
-        self._objects: dict[str, T] = {}
-        self._lazy: dict[str, str] = {}
+        self.default = default
+        self._entries: dict[str, _Entry] = {}
+        self._loaded: dict[str, T] = {}
+        self._configs: dict[str, type] = {}
 
-    def register(self, key: str) -> Callable[[T], T]:
-        """Decorator registering ``obj`` under ``key``; a second, different object for a key is an error."""
-
-        def deco(obj: T) -> T:
-            if key in self._objects and self._objects[key] is not obj:
-                raise DuplicateKeyError(f"{self.kind} '{key}' is already registered")
-            if key in self._lazy and not _same_entry(self._lazy[key], obj):
-                raise DuplicateKeyError(f"{self.kind} '{key}' is already registered as {self._lazy[key]}")
-            self._objects[key] = obj
-            return obj
-
-        return deco
-
-    def register_lazy(self, key: str, entry_point: str) -> None:
-        """Declare ``key`` to live at ``"package.module:Name"``; imported on first :meth:`get`."""
-        if key in self._lazy or key in self._objects:
+    def add(self, key: str, *, factory: str | Callable[..., T], config: str | type) -> None:
+        """Register ``key``: ``factory(config_section, ...)`` builds the component from its ``config`` class."""
+        if key in self._entries:
             raise DuplicateKeyError(f"{self.kind} '{key}' is already registered")
-        self._lazy[key] = entry_point
+        self._entries[key] = _Entry(factory, config)
+
+    def _entry(self, key: str) -> _Entry:
+        if key not in self._entries:
+            raise UnknownKeyError(f"unknown {self.kind} type '{key}' (known: {', '.join(self.keys())})")
+        return self._entries[key]
 
     def get(self, key: str) -> T:
-        """The object registered under ``key``, importing its module if it is lazy."""
-        if key not in self._objects:
-            if key not in self._lazy:
-                raise UnknownKeyError(f"unknown {self.kind} type '{key}' (known: {', '.join(self.keys())})")
-            module, _, attr = self._lazy[key].partition(":")
-            obj = getattr(importlib.import_module(module), attr)
-            self._objects.setdefault(key, obj)
-        return self._objects[key]
+        """The factory registered under ``key``, importing its module if it is lazy."""
+        if key not in self._loaded:
+            self._loaded[key] = _load(self._entry(key).factory)
+        return self._loaded[key]
+
+    def config(self, key: str) -> type:
+        """The config class registered under ``key``; its ``type`` field must default to ``key``."""
+        if key not in self._configs:
+            cls = _load(self._entry(key).config)
+            declared = getattr(cls, "model_fields", {}).get("type")
+            if declared is None or declared.default != key:
+                raise RegistrationError(
+                    f"{self.kind} '{key}': config {getattr(cls, '__name__', cls)} must declare type: Literal['{key}']"
+                )
+            self._configs[key] = cls
+        return self._configs[key]
+
+    def configs(self) -> list[type]:
+        """Every config class, in registration order (the schema's union members)."""
+        return [self.config(key) for key in self._entries]
 
     def keys(self) -> list[str]:
         """All registered keys, sorted."""
-        return sorted(set(self._objects) | set(self._lazy))
+        return sorted(self._entries)
 
     def __contains__(self, key: str) -> bool:
-        return key in self._objects or key in self._lazy
-
-
-def _same_entry(entry_point: str, obj: object) -> bool:
-    """True when ``obj`` is what the lazy ``"module:attr"`` entry names: same name, defined in that module or in
-    a submodule of that package (a package re-exporting the class from its own module)."""
-    module, _, attr = entry_point.partition(":")
-    mod = getattr(obj, "__module__", "")
-    return getattr(obj, "__qualname__", None) == attr and (mod == module or mod.startswith(module + "."))
+        return key in self._entries

@@ -5,8 +5,8 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from lab.config.schema import CameraConfig
 from lab.types import Camera, Rig
+from robots.config import CameraConfig
 
 DEFAULT_HEIGHT = 0.6  # [m] above the body's floor point: a camera on a mast, as on an indoor base
 DEFAULT_PITCH_DEG = -10.0  # looking slightly down, so the floor close ahead is in view

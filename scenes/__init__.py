@@ -1,4 +1,8 @@
-"""Worlds: PyBullet scenes built from a seed. Importing this package imports no simulator."""
+"""Worlds: PyBullet scenes built from a seed. Importing this package imports no simulator.
+
+A scene is one folder (``scenes/<name>/``: ``config.py`` with its section, the scene's modules) plus one
+``SCENES.add`` line below.
+"""
 
 from __future__ import annotations
 
@@ -7,11 +11,11 @@ from typing import Any
 from lab.protocols import Scene
 from lab.registry import Registry
 
-SCENES: Registry[Any] = Registry("scene")
-SCENES.register_lazy("empty", "scenes.empty:EmptyScene")
-SCENES.register_lazy("indoor", "scenes.indoor:IndoorScene")
-SCENES.register_lazy("outdoor", "scenes.outdoor:OutdoorScene")
-SCENES.register_lazy("driving", "scenes.driving:DrivingScene")
+SCENES: Registry[Any] = Registry("scene", default="indoor")
+SCENES.add("indoor", config="scenes.indoor.config:IndoorSceneConfig", factory="scenes.indoor.scene:IndoorScene")
+SCENES.add("empty", config="scenes.empty.config:EmptySceneConfig", factory="scenes.empty.scene:EmptyScene")
+SCENES.add("outdoor", config="scenes.outdoor.config:OutdoorSceneConfig", factory="scenes.outdoor.scene:OutdoorScene")
+SCENES.add("driving", config="scenes.driving.config:DrivingSceneConfig", factory="scenes.driving.scene:DrivingScene")
 
 
 def make(cfg: Any, seed: int) -> Scene:

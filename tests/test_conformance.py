@@ -14,24 +14,23 @@ import controllers
 import robots
 import scenes
 from lab import policies, tasks
-from lab.config.schema import (
-    CONTROLLER_SECTIONS,
-    DrivingSceneConfig,
+from lab.config.schema import ExperimentConfig
+from lab.protocols import Controller, Embodiment, Policy, Scene
+from lab.tasks.base import BodySpec
+from lab.tasks.config import (
     DrivingTaskConfig,
-    EmptySceneConfig,
-    ExperimentConfig,
-    IndoorSceneConfig,
     ObjectGoalTaskConfig,
     ObjectSearchTaskConfig,
-    OutdoorSceneConfig,
     PointGoalTaskConfig,
     TrackingTaskConfig,
     UavVlnTaskConfig,
     VLNTaskConfig,
 )
-from lab.protocols import Controller, Embodiment, Policy, Scene
-from lab.tasks.base import BodySpec
 from lab.types import Command, Family, Frame, Observation, Pose, RobotState, Waypoints
+from scenes.driving.config import DrivingSceneConfig
+from scenes.empty.config import EmptySceneConfig
+from scenes.indoor.config import IndoorSceneConfig
+from scenes.outdoor.config import OutdoorSceneConfig
 
 SCENE_CONFIGS = {
     "indoor": IndoorSceneConfig(rooms=3),
@@ -92,7 +91,7 @@ def test_robot_conforms(key):
         assert isinstance(s0, RobotState)
         assert math.hypot(s0.pose.x - 1.0, s0.pose.y + 1.0) < 0.01 and abs(s0.pose.yaw - 0.3) < 0.01
         assert abs(s0.pose.z - z0) < 0.01
-        controller = controllers.make(CONTROLLER_SECTIONS[robot.default_controller]())
+        controller = controllers.make(controllers.default_config(robot.default_controller))
         assert isinstance(controller, Controller)
         if hasattr(controller, "bind"):
             controller.bind(robot)
@@ -116,18 +115,20 @@ def test_robot_conforms(key):
         scene.close()
 
 
-def _policy_section(key: str, tmp_path) -> dict:
-    """The smallest valid section of a policy type (replay needs a recorded file)."""
-    if key != "replay":
-        return {"type": key}
+def replay_file(tmp_path):
+    """A recorded replay of 3 straight plans (the replay policy's required file)."""
     from lab.policies.replay import Recording, write_replay
 
     plans = np.zeros((3, 8, 4))
     plans[:, :, 0] = np.linspace(0.1, 0.8, 8)
-    path = write_replay(
+    return write_replay(
         tmp_path / "plans.npz", Recording(plans, np.arange(3) * 0.5, (True, True, False, True), Family.INDOOR)
     )
-    return {"type": key, "file": str(path)}
+
+
+def _policy_section(key: str, tmp_path) -> dict:
+    """The smallest valid section of a policy type (replay needs a recorded file)."""
+    return {"type": key, "file": str(replay_file(tmp_path))} if key == "replay" else {"type": key}
 
 
 @pytest.mark.parametrize("key", policies.POLICIES.keys())

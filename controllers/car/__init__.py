@@ -1,6 +1,8 @@
 """Car trackers: nuPlan's LQR (``lqr``) and pure pursuit (``pure_pursuit``) on the kinematic bicycle."""
 
-from controllers.car.lqr import LQRCarController
-from controllers.car.pure_pursuit import PurePursuitController
+from lab.lazy import lazy_exports
 
 __all__ = ["LQRCarController", "PurePursuitController"]
+__getattr__ = lazy_exports(
+    __name__, {"LQRCarController": "controllers.car.lqr", "PurePursuitController": "controllers.car.pure_pursuit"}
+)

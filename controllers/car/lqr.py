@@ -22,9 +22,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from controllers import CONTROLLERS
 from controllers.car.common import Bicycle, axle_track, lateral_errors, nearest_time, rear_axle
-from lab.config.schema import LQRCarControllerConfig
+from controllers.car.config import LQRCarControllerConfig
 from lab.types import CarCommand, ReferenceSample, RobotState, wrap_angle
 
 
@@ -45,7 +44,6 @@ def one_step_lqr(
     return -np.linalg.solve(B.T @ Q @ B + R, B.T @ Q @ e)
 
 
-@CONTROLLERS.register("lqr")
 class LQRCarController:
     """nuPlan's LQR tracker (see the module docstring); ``bind(robot)`` reads the car's bicycle parameters."""
 

@@ -12,16 +12,14 @@ import math
 
 import numpy as np
 
-from controllers import CONTROLLERS
 from controllers.car.common import Bicycle, axle_track, lateral_errors, nearest_time, rear_axle
-from lab.config.schema import PurePursuitControllerConfig
+from controllers.car.config import PurePursuitControllerConfig
 from lab.types import CarCommand, ReferenceSample, RobotState
 
 SEARCH_DT = 0.05  # [s] step of the search along the reference for the look-ahead point
 SEARCH_T = 6.0  # [s] how far along the reference it is searched
 
 
-@CONTROLLERS.register("pure_pursuit")
 class PurePursuitController:
     """Pure pursuit with a speed loop (see the module docstring); ``bind(robot)`` reads the bicycle."""
 

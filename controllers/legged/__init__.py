@@ -1,5 +1,6 @@
 """Tracking controllers for legged bodies driven through a body-twist interface."""
 
-from controllers.legged.twist_tracker import TwistTracker
+from lab.lazy import lazy_exports
 
 __all__ = ["TwistTracker"]
+__getattr__ = lazy_exports(__name__, {"TwistTracker": "controllers.legged.twist_tracker"})

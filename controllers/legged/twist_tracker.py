@@ -4,12 +4,10 @@ from __future__ import annotations
 
 import math
 
-from controllers import CONTROLLERS
-from lab.config.schema import TwistTrackerConfig
+from controllers.legged.config import TwistTrackerConfig
 from lab.types import ReferenceSample, RobotState, TwistCommand, wrap_angle
 
 
-@CONTROLLERS.register("twist_tracker")
 class TwistTracker:
     """Tracks a timed reference with a ``TwistCommand`` (vx, vy, wz), using the body's lateral authority.
 

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from lab.config.schema import UavRobotConfig
+from robots.uav.config import UavRobotConfig
 
 GRAVITY = 9.81  # [m/s^2] as in QuadrotorPlant
 

@@ -28,11 +28,11 @@ from typing import Any
 
 import numpy as np
 
-from controllers import CONTROLLERS
+from controllers.quadrotor.config import SE3ControllerConfig
 from controllers.quadrotor.flatness import attitude_from_force, rotation_from_rpy
 from controllers.quadrotor.params import QuadrotorParams, allocate
-from lab.config.schema import SE3ControllerConfig, UavRobotConfig
 from lab.types import ReferenceSample, RobotState, RotorCommand
+from robots.uav.config import UavRobotConfig
 
 # Bounds on the rate feedforward [rad/s, rad/s^2]. A reference within the body's limits needs a few rad/s and
 # tens of rad/s^2 at most; an infeasible one (a lagging frame whose error vector spins around it) asks for
@@ -41,7 +41,6 @@ RATE_FF_MAX = 6.0
 ACC_FF_MAX = 60.0
 
 
-@CONTROLLERS.register("se3")
 class SE3Controller:
     """Tracks a timed reference (position, velocity, acceleration, jerk, yaw and its rates) with rotor thrusts.
 

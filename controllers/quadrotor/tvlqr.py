@@ -20,16 +20,15 @@ from typing import Any
 
 import numpy as np
 
-from controllers import CONTROLLERS
+from controllers.quadrotor.config import TVLQRControllerConfig
 from controllers.quadrotor.flatness import rpy_rates
 from controllers.quadrotor.nominal import nominal, yaw_frame
 from controllers.quadrotor.params import QuadrotorParams
-from lab.config.schema import TVLQRControllerConfig, UavRobotConfig
 from lab.timing.reference import TimedReference
 from lab.types import ReferenceSample, RobotState, RotorCommand, wrap_angle
+from robots.uav.config import UavRobotConfig
 
 
-@CONTROLLERS.register("tvlqr")
 class TVLQRController:
     """Drake's finite-horizon LQR along the reference given to :meth:`set_reference`.
 

@@ -16,7 +16,7 @@ import time
 
 import numpy as np
 
-from lab.config.schema import NavFoMPolicyConfig
+from lab.navfom.policy_config import NavFoMPolicyConfig
 from lab.types import Camera, Family, Frame, Observation, Pose, Rig
 
 HORIZONS = (10, 30, 89, 100, 300, 400, 600, 1000)

@@ -34,7 +34,7 @@ import time
 
 import numpy as np
 
-from lab.config.schema import NavFoMPolicyConfig
+from lab.navfom.policy_config import NavFoMPolicyConfig
 from lab.types import Camera, Family, Frame, Observation, Pose, Rig
 
 SIZE = 128
@@ -113,9 +113,9 @@ def run(n: int = 200, clients: int = 4, cameras: tuple[int, ...] = (1, 4)) -> di
     """All measurements as plain numbers."""
     import torch
 
-    from lab.config.schema import RemotePolicyConfig
     from lab.navfom.model import NavFoM
     from lab.navfom.policy import NavFoMPolicy
+    from lab.policies.config import RemotePolicyConfig
     from lab.policies.remote import RemotePolicy
     from lab.serve import codec
     from lab.serve.client import PolicyClient

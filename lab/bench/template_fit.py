@@ -20,8 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lab.config.schema import QuadrupedRobotConfig
 from lab.types import Pose, TwistCommand
+from robots.quadruped.config import QuadrupedRobotConfig
 
 SAMPLE_HZ = 50.0  # [Hz] the rate commands arrive at in the lab, and the rate responses are sampled at
 HOLD_S = 3.0  # [s] each step is held this long from rest: ~10 time constants
@@ -186,8 +186,8 @@ def oscillation(r: StepResponse, cfg: QuadrupedRobotConfig) -> tuple[float, floa
 def run(cfg: QuadrupedRobotConfig | None = None) -> dict:
     """Measure every step on the multibody A1, fit the template, and return the figures."""
     import scenes
-    from lab.config.schema import EmptySceneConfig
     from robots.quadruped.multibody import MultibodyQuadruped
+    from scenes.empty.config import EmptySceneConfig
 
     cfg = cfg if cfg is not None else QuadrupedRobotConfig()
     scene = scenes.make(EmptySceneConfig(size=20.0), 0)

@@ -58,9 +58,8 @@ def random_plans(n: int, seed: int = 0) -> list[Waypoints]:
 
 def _controller(key: str):
     import controllers
-    from lab.config.schema import CONTROLLER_SECTIONS
 
-    return controllers.make(CONTROLLER_SECTIONS[key]())
+    return controllers.make(controllers.default_config(key))
 
 
 def _row(robot_kind: str, ctrl: str, name: str, reports: list, saturation: list[float], build: list[float]) -> dict:

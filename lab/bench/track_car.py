@@ -107,21 +107,20 @@ def random_plans(n: int, seed: int = 0) -> list[Waypoints]:
 
 def _controller(key: str):
     import controllers
-    from lab.config.schema import CONTROLLER_SECTIONS
 
-    return controllers.make(CONTROLLER_SECTIONS[key]())
+    return controllers.make(controllers.default_config(key))
 
 
 def _car(scene):
     import robots
-    from lab.config.schema import CarRobotConfig
+    from robots.car.config import CarRobotConfig
 
     return robots.make(CarRobotConfig(), scene)
 
 
 def _driving_scene(scenario: str, **overrides):
     import scenes
-    from lab.config.schema import DrivingSceneConfig
+    from scenes.driving.config import DrivingSceneConfig
 
     return scenes.make(DrivingSceneConfig(scenario=scenario, **overrides), 0)
 

@@ -38,9 +38,8 @@ def random_plans(n: int, seed: int = 0) -> list[Waypoints]:
 
 def _tracker():
     import controllers
-    from lab.config.schema import CONTROLLER_SECTIONS
 
-    return controllers.make(CONTROLLER_SECTIONS["twist_tracker"]())
+    return controllers.make(controllers.default_config("twist_tracker"))
 
 
 def cruise_speed(report) -> float:

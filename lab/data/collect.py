@@ -94,7 +94,7 @@ def _learner(cfg: CollectConfig, family, seed: int):
     if cfg.learner.checkpoint is None:
         return None
     from lab import policies
-    from lab.config.schema import NavFoMPolicyConfig
+    from lab.navfom.policy_config import NavFoMPolicyConfig
 
     pcfg = NavFoMPolicyConfig(checkpoint=cfg.learner.checkpoint, threads=1, stop_distance=cfg.learner.stop_distance)
     return policies.make(pcfg, family, seed)

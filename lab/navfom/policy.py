@@ -10,13 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from lab.config.schema import NavFoMPolicyConfig
-from lab.policies import POLICIES
+from lab.navfom.policy_config import NavFoMPolicyConfig
 from lab.policies.base import PolicyError
 from lab.types import VALID_DIMS, Family, Observation, Rig, Waypoints
 
 
-@POLICIES.register("navfom")
 class NavFoMPolicy:
     """Runs a NavFoM checkpoint (or a preset with random weights) on the lab's observations.
 

@@ -4,13 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from lab.config.schema import ConstantVelocityPolicyConfig, RandomPolicyConfig
-from lab.policies import POLICIES
 from lab.policies.base import default_spacing
+from lab.policies.config import ConstantVelocityPolicyConfig, RandomPolicyConfig
 from lab.types import ALPHA_TASK, NUM_WAYPOINTS, VALID_DIMS, Family, Observation, Rig, Waypoints
 
 
-@POLICIES.register("constant_velocity")
 class ConstantVelocityPolicy:
     """Waypoints evenly spaced straight ahead (optionally on an arc): what a blind model would repeat."""
 
@@ -31,7 +29,6 @@ class ConstantVelocityPolicy:
         return Waypoints(self._plan, VALID_DIMS[self.family], observation.pose, observation.t)
 
 
-@POLICIES.register("random")
 class RandomPolicy:
     """Uniform normalised waypoints in ``[-1, 1]`` (x in ``[0, 1]`` when forward-only) times ``alpha_task``,
     sorted by x so each plan is a path, not a scatter."""

@@ -13,9 +13,8 @@ import math
 
 import numpy as np
 
-from lab.config.schema import ExpertPolicyConfig
-from lab.policies import POLICIES
 from lab.policies.base import PolicyError, default_spacing
+from lab.policies.config import ExpertPolicyConfig
 from lab.protocols import Oracle
 from lab.types import NUM_WAYPOINTS, VALID_DIMS, Family, Observation, Rig, Waypoints, wrap_angle
 
@@ -23,7 +22,6 @@ TURN_STEP = math.radians(15.0)  # the paper's atomic turn
 LOOKAHEAD = 0.4  # [m] the heading test looks this far along the path
 
 
-@POLICIES.register("expert")
 class ExpertPolicy:
     """Privileged expert: needs the task's oracle at ``reset``."""
 

@@ -23,13 +23,11 @@ from typing import Any
 
 import numpy as np
 
-from lab.config.schema import RemotePolicyConfig
-from lab.policies import POLICIES
 from lab.policies.base import PolicyError, PolicyUnreachableError
+from lab.policies.config import RemotePolicyConfig
 from lab.types import NUM_WAYPOINTS, VALID_DIMS, Family, Observation, Rig, Waypoints
 
 
-@POLICIES.register("remote")
 class RemotePolicy:
     """Plans by asking a policy server; without ``cfg.url`` it first serves ``cfg.local`` on loopback.
 

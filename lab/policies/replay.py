@@ -33,8 +33,7 @@ from typing import Any
 
 import numpy as np
 
-from lab.config.schema import ReplayPolicyConfig
-from lab.policies import POLICIES
+from lab.policies.config import ReplayPolicyConfig
 from lab.types import ALPHA_TASK, NUM_WAYPOINTS, VALID_DIMS, Family, Observation, Pose, Rig, Waypoints
 
 
@@ -183,7 +182,6 @@ class ReplayRecorder:
         return Recording(arr, np.asarray(t, dtype=float), self._valid, self.family, self.source)
 
 
-@POLICIES.register("replay")
 class ReplayPolicy:
     """Plays a recording back, one plan per call (module docstring)."""
 

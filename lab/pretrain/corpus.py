@@ -59,7 +59,9 @@ def scene_seeds(spec: ShardSpec) -> list[tuple[str, int]]:
 
 def scene_config(kind: str, rng: np.random.Generator) -> Any:
     """The scene section of ``kind`` with its shape drawn from ``rng``."""
-    from lab.config.schema import DrivingSceneConfig, IndoorSceneConfig, OutdoorSceneConfig
+    from scenes.driving.config import DrivingSceneConfig
+    from scenes.indoor.config import IndoorSceneConfig
+    from scenes.outdoor.config import OutdoorSceneConfig
 
     if kind == "apartment":
         rooms = int(rng.integers(2, 6))

@@ -18,7 +18,7 @@ import controllers
 import robots
 import scenes
 from lab import policies, tasks
-from lab.config.schema import CONTROLLER_SECTIONS, ExperimentConfig
+from lab.config.schema import ExperimentConfig
 from lab.metrics.navigation import ndtw, path_length, spl
 from lab.metrics.tracking import tracking_metrics
 from lab.policies.base import PolicyError, PolicyUnreachableError
@@ -87,11 +87,6 @@ def episode_seed(base_seed: int, index: int) -> int:
     return int(np.random.SeedSequence([base_seed, index]).generate_state(1)[0])
 
 
-def default_controller_config(key: str) -> Any:
-    """The default config section of the controller registered as ``key``."""
-    return CONTROLLER_SECTIONS[key]()
-
-
 def run_episode(
     cfg: ExperimentConfig, index: int, record_video: bool = False, wrap_policy: PolicyWrapper | None = None
 ) -> EpisodeRecord:
@@ -126,7 +121,7 @@ def _run(
         task = tasks.make(cfg.task, scene, BodySpec.of(robot), np.random.default_rng([seed, 1]))
     except TaskSetupError as exc:
         return EpisodeRecord(index, seed, Outcome.SETUP_FAILED, str(exc))
-    controller = controllers.make(cfg.controller or default_controller_config(robot.default_controller))
+    controller = controllers.make(cfg.controller or controllers.default_config(robot.default_controller))
     if hasattr(controller, "bind"):  # model-based controllers (SE(3), TVLQR) need the body's parameters
         controller.bind(robot)
     oracle = task.oracle()

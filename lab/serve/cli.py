@@ -76,7 +76,7 @@ def run(args: argparse.Namespace) -> int:
     """Run ``navlab serve``; returns the exit code (2 bad input, 1 cannot listen)."""
     from pydantic import ValidationError
 
-    from lab.config.schema import NavFoMPolicyConfig
+    from lab.navfom.policy_config import NavFoMPolicyConfig
     from lab.serve.app import ServerLimits
     from lab.serve.auth import TokenError, read_token
     from lab.serve.server import ServeError, serve

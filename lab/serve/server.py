@@ -15,7 +15,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from lab.config.schema import NavFoMPolicyConfig
+from lab.navfom.policy_config import NavFoMPolicyConfig
 from lab.serve.app import ServerLimits, create_app
 from lab.serve.sessions import SessionStore
 

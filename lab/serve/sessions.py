@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from lab.config.schema import NavFoMPolicyConfig
+from lab.navfom.policy_config import NavFoMPolicyConfig
 from lab.types import Family, Observation, Rig
 
 

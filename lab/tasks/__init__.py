@@ -1,4 +1,7 @@
-"""Navigation tasks: start, goal, instruction and success rule. Registry keyed by the config's ``type``."""
+"""Navigation tasks: start, goal, instruction and success rule. Registry keyed by the config's ``type``.
+
+A task is a module with its class, its section in ``lab/tasks/config.py`` and one ``TASKS.add`` line below.
+"""
 
 from __future__ import annotations
 
@@ -8,14 +11,18 @@ import numpy as np
 
 from lab.registry import Registry
 
-TASKS: Registry[Any] = Registry("task")
-TASKS.register_lazy("point_goal", "lab.tasks.point_goal:PointGoalTask")
-TASKS.register_lazy("object_goal", "lab.tasks.object_goal:ObjectGoalTask")
-TASKS.register_lazy("driving", "lab.tasks.driving:DrivingTask")
-TASKS.register_lazy("vln", "lab.tasks.vln:VLNTask")
-TASKS.register_lazy("object_search", "lab.tasks.object_search:ObjectSearchTask")
-TASKS.register_lazy("tracking", "lab.tasks.tracking:TrackingTask")
-TASKS.register_lazy("uav_vln", "lab.tasks.uav_vln:UavVlnTask")
+TASKS: Registry[Any] = Registry("task", default="object_goal")
+TASKS.add("point_goal", config="lab.tasks.config:PointGoalTaskConfig", factory="lab.tasks.point_goal:PointGoalTask")
+TASKS.add("object_goal", config="lab.tasks.config:ObjectGoalTaskConfig", factory="lab.tasks.object_goal:ObjectGoalTask")
+TASKS.add("driving", config="lab.tasks.config:DrivingTaskConfig", factory="lab.tasks.driving:DrivingTask")
+TASKS.add("vln", config="lab.tasks.config:VLNTaskConfig", factory="lab.tasks.vln:VLNTask")
+TASKS.add(
+    "object_search",
+    config="lab.tasks.config:ObjectSearchTaskConfig",
+    factory="lab.tasks.object_search:ObjectSearchTask",
+)
+TASKS.add("tracking", config="lab.tasks.config:TrackingTaskConfig", factory="lab.tasks.tracking:TrackingTask")
+TASKS.add("uav_vln", config="lab.tasks.config:UavVlnTaskConfig", factory="lab.tasks.uav_vln:UavVlnTask")
 
 
 def make(cfg: Any, scene: Any, body: Any, rng: np.random.Generator) -> Any:

@@ -18,7 +18,6 @@ import math
 
 import numpy as np
 
-from lab.config.schema import DrivingTaskConfig
 from lab.metrics.driving import (
     comfort,
     drivable_area_compliance,
@@ -28,8 +27,8 @@ from lab.metrics.driving import (
     pdms,
     time_to_collision,
 )
-from lab.tasks import TASKS
 from lab.tasks.base import BodySpec, TaskSetupError
+from lab.tasks.config import DrivingTaskConfig
 from lab.types import NUM_WAYPOINTS, WAYPOINT_DT, Family, Outcome, Pose, RobotState
 
 GOAL_RADIUS = 5.0  # [m] oracle success: the drive came this close to the goal point
@@ -79,7 +78,6 @@ class DrivingOracle:
         return self.distance(xy) <= GOAL_RADIUS
 
 
-@TASKS.register("driving")
 class DrivingTask:
     """See the module docstring. Needs a driving scene (``scene.type: driving``) and a car."""
 

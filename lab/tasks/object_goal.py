@@ -11,15 +11,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from lab.config.schema import ObjectGoalTaskConfig
-from lab.tasks import TASKS
 from lab.tasks.base import BodySpec, GoalTask, TaskSetupError
+from lab.tasks.config import ObjectGoalTaskConfig
 from lab.tasks.exploration import SearchOracle
 from lab.tasks.targets import object_goal_oracle
 from lab.types import RobotState, SceneObject
 
 
-@TASKS.register("object_goal")
 class ObjectGoalTask(GoalTask):
     """Go to any object matching the target label; the goal region surrounds all of them."""
 

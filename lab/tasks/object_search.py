@@ -13,9 +13,8 @@ import math
 
 import numpy as np
 
-from lab.config.schema import ObjectSearchTaskConfig
-from lab.tasks import TASKS
 from lab.tasks.base import BodySpec, GoalTask, TaskSetupError
+from lab.tasks.config import ObjectSearchTaskConfig
 from lab.tasks.exploration import SearchOracle
 from lab.tasks.targets import object_goal_oracle
 from lab.tasks.vocabulary import SIZE_WORDS, object_phrase, resolve
@@ -35,7 +34,6 @@ START_CLEARANCE = 0.05  # [m] beyond the body radius at the start (more would sh
 MAX_TARGETS = 8  # random objects tried before the episode is a setup failure
 
 
-@TASKS.register("object_search")
 class ObjectSearchTask(GoalTask):
     """Find an object named in open vocabulary; success with the stop plan next to it and it in view.
 

@@ -6,13 +6,11 @@ import math
 
 import numpy as np
 
-from lab.config.schema import PointGoalTaskConfig
 from lab.planning import GoalOracle
-from lab.tasks import TASKS
 from lab.tasks.base import BodySpec, GoalTask, TaskSetupError
+from lab.tasks.config import PointGoalTaskConfig
 
 
-@TASKS.register("point_goal")
 class PointGoalTask(GoalTask):
     """Go to a free point; success within ``success_radius`` [m] of it, geodesically."""
 

@@ -18,10 +18,9 @@ import math
 
 import numpy as np
 
-from lab.config.schema import TrackingTaskConfig
 from lab.metrics.following import following, in_band, tracking_rate
-from lab.tasks import TASKS
 from lab.tasks.base import BodySpec, TaskSetupError
+from lab.tasks.config import TrackingTaskConfig
 from lab.tasks.follow_oracle import FollowOracle
 from lab.tasks.route import arc_length, wall_cost
 from lab.tasks.visibility import visible
@@ -46,7 +45,6 @@ SETUP_TRIES = 200
 ROOM_INSET = 0.6  # [m] people walk to points at least this far inside a room's walls
 
 
-@TASKS.register("tracking")
 class TrackingTask:
     """Follow a walking person for the episode; success when following at the end.
 

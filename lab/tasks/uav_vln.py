@@ -18,12 +18,11 @@ import math
 
 import numpy as np
 
-from lab.config.schema import UavVlnTaskConfig
 from lab.planning.voxel import smooth_path
 from lab.planning.voxel_oracle import VoxelGoalOracle
-from lab.tasks import TASKS
 from lab.tasks.aerial import voxel_grid
 from lab.tasks.base import BodySpec, GoalTask, TaskSetupError
+from lab.tasks.config import UavVlnTaskConfig
 from lab.tasks.instructions import side_of, turn_word
 from lab.tasks.route import RouteOracle, arc_length
 from lab.types import Pose, SceneObject
@@ -66,7 +65,6 @@ def landing_point(obj: SceneObject, hover: float) -> np.ndarray:
     return np.array([obj.position[0], obj.position[1], 2.0 * obj.half_extents[2] + hover])
 
 
-@TASKS.register("uav_vln")
 class UavVlnTask(GoalTask):
     """Fly the instruction's route to a landmark and land on it; success within ``success_radius`` [m] (3-D).
 

@@ -15,10 +15,9 @@ import math
 
 import numpy as np
 
-from lab.config.schema import VLNTaskConfig
 from lab.planning import GoalOracle
-from lab.tasks import TASKS
 from lab.tasks.base import BodySpec, GoalTask, TaskSetupError
+from lab.tasks.config import VLNTaskConfig
 from lab.tasks.instructions import RoutePlan, describe_route
 from lab.tasks.point_goal import _disc_cells
 from lab.tasks.route import RouteOracle, arc_length, join, leg, wall_cost
@@ -159,7 +158,6 @@ class _Sampler:
         return RoutePlan(route, tuple(rooms), door_s, tuple(passes), goal_obj, start_yaw)
 
 
-@TASKS.register("vln")
 class VLNTask(GoalTask):
     """Follow a generated route instruction through the apartment; success within ``success_radius`` of its end.
 

@@ -48,7 +48,8 @@ def make_robot(kind: str = "wheeled", *, seed: int = 0, scene_size: float = 20.0
 
     import robots
     import scenes
-    from lab.config.schema import EmptySceneConfig, RobotConfig
+    from lab.config.schema import RobotConfig
+    from scenes.empty.config import EmptySceneConfig
 
     cfg = TypeAdapter(RobotConfig).validate_python({"type": kind, **overrides})
     scene = scenes.make(EmptySceneConfig(size=scene_size), seed)

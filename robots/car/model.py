@@ -11,8 +11,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from lab.config.schema import CarRobotConfig
 from lab.types import Camera, Limits, Rig
+from robots.car.config import CarRobotConfig
 
 # nuScenes camera azimuths [deg] (front, front-left, front-right, back-left, back-right, back) and FoVs
 NUSCENES_AZIMUTHS = (0.0, 55.0, -55.0, 110.0, -110.0, 180.0)

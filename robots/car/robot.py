@@ -6,15 +6,13 @@ import math
 from dataclasses import replace
 from typing import Any
 
-from lab.config.schema import CarRobotConfig
 from lab.types import CarCommand, Command, Family, Limits, Outcome, Pose, RobotState
-from robots import ROBOTS
+from robots.car.config import CarRobotConfig
 from robots.car.model import CAMERA_FAR, declared_limits, default_rig, geometry, mount_offset
 from robots.car.world import SceneWorld, StandaloneWorld
 from robots.rigs import camera_from_config
 
 
-@ROBOTS.register("car")
 class CarRobot:
     """The ego vehicle of a driving scene (or of a private road in any other scene), driven by ``CarCommand``.
 

@@ -6,22 +6,9 @@ MultibodyPlant walked by the trot controller of ``controllers.legged.locomotion`
 ``TwistCommand`` interface and mirror the A1 into the scene's PyBullet world.
 """
 
-from __future__ import annotations
-
-from typing import Any
-
-from lab.config.schema import QuadrupedRobotConfig
-from robots import ROBOTS
-from robots.quadruped.robot import QuadrupedRobot
+from lab.lazy import lazy_exports
 
 __all__ = ["QuadrupedRobot", "make_quadruped"]
-
-
-@ROBOTS.register("quadruped")
-def make_quadruped(cfg: QuadrupedRobotConfig, scene: Any) -> Any:
-    """The quadruped body of ``cfg.fidelity`` in ``scene``'s world."""
-    if cfg.fidelity == "multibody":
-        from robots.quadruped.multibody import MultibodyQuadruped  # heavier: the whole A1 plant
-
-        return MultibodyQuadruped(cfg, scene)
-    return QuadrupedRobot(cfg, scene)
+__getattr__ = lazy_exports(
+    __name__, {"QuadrupedRobot": "robots.quadruped.robot", "make_quadruped": "robots.quadruped.body"}
+)

@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 import pybullet_data
 
-from lab.config.schema import QuadrupedMultibodyConfig
+from robots.quadruped.config import QuadrupedMultibodyConfig
 from robots.quadruped.mirror import LEG_JOINTS
 
 URDF = os.path.join(pybullet_data.getDataPath(), "a1", "a1.urdf")

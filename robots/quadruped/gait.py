@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from lab.config.schema import QuadrupedRobotConfig
+from robots.quadruped.config import QuadrupedRobotConfig
 from robots.quadruped.template import activity
 
 G = 9.81  # [m/s^2]

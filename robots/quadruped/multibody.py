@@ -16,9 +16,9 @@ import numpy as np
 
 from controllers.legged.leg_kinematics import standing_joint_angles
 from controllers.legged.locomotion import TrotController
-from lab.config.schema import QuadrupedRobotConfig
 from lab.types import Command, Family, Limits, Outcome, Pose, RobotState, TwistCommand, wrap_angle
 from robots.quadruped.a1_plant import A1Plant, build_a1
+from robots.quadruped.config import QuadrupedRobotConfig
 from robots.quadruped.mirror import A1Mirror
 from robots.quadruped.robot import RADIUS, checked_twist, declared_limits, default_rig
 from robots.rigs import rig_from_config

@@ -7,8 +7,8 @@ from typing import Any
 
 import numpy as np
 
-from lab.config.schema import QuadrupedRobotConfig
 from lab.types import Camera, Command, Family, Limits, Outcome, Pose, Rig, RobotState, TwistCommand, wrap_angle
+from robots.quadruped.config import QuadrupedRobotConfig
 from robots.quadruped.gait import GaitOffsets, leg_angles, offsets
 from robots.quadruped.mirror import A1Mirror
 from robots.quadruped.template import NX, TemplateParams, accelerations, make_system

@@ -20,7 +20,7 @@ import math
 
 import numpy as np
 
-from lab.config.schema import QuadrupedRobotConfig
+from robots.quadruped.config import QuadrupedRobotConfig
 
 NX = 7  # state size
 WALK_SPEED = 0.2  # [m/s] from this speed up the trot runs at full frequency and amplitude

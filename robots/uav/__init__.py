@@ -1,5 +1,6 @@
 """The quadrotor on Drake's ``QuadrotorPlant`` dynamics (``type: uav``)."""
 
-from robots.uav.robot import UavRobot
+from lab.lazy import lazy_exports
 
 __all__ = ["UavRobot"]
+__getattr__ = lazy_exports(__name__, {"UavRobot": "robots.uav.robot"})

@@ -27,7 +27,7 @@ import math
 
 import numpy as np
 
-from lab.config.schema import UavRobotConfig
+from robots.uav.config import UavRobotConfig
 from robots.uav.model import GEAR_HEIGHT
 from robots.uav.wind import Wind
 

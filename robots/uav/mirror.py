@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pybullet as p
 
-from lab.config.schema import UavRobotConfig
+from robots.uav.config import UavRobotConfig
 from robots.uav.model import ARM_WIDTH, BODY_HALF_HEIGHT, PROP_RADIUS
 
 BODY_HALF_SIDE = 0.04  # [m] centre box

@@ -14,8 +14,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from lab.config.schema import UavRobotConfig
 from lab.types import Limits
+from robots.uav.config import UavRobotConfig
 
 GRAVITY = 9.81  # [m/s^2] the value QuadrotorPlant uses
 PROP_RADIUS = 0.06  # [m] of the propeller discs drawn at the arm tips (margin of the covering radius)

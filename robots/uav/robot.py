@@ -7,10 +7,9 @@ from typing import Any
 
 import numpy as np
 
-from lab.config.schema import UavRobotConfig
 from lab.types import Camera, Command, Family, Outcome, Pose, Rig, RobotState, RotorCommand, wrap_angle
-from robots import ROBOTS
 from robots.rigs import rig_from_config
+from robots.uav.config import UavRobotConfig
 from robots.uav.dynamics import QuadrotorDynamics
 from robots.uav.mirror import create_mirror, sync_mirror
 from robots.uav.model import GEAR_HEIGHT, covering_radius, declared_limits, rotor_limits
@@ -39,7 +38,6 @@ def default_rig(radius: float) -> Rig:
     )
 
 
-@ROBOTS.register("uav")
 class UavRobot:
     """A quadrotor driven by ``RotorCommand`` (four thrusts [N], Drake's rotor order, see ``robots.uav.model``).
 

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from lab.config.schema import WindConfig
+from robots.uav.config import WindConfig
 
 GUST_SALT = 0x57A9D  # mixed into the scene seed so gusts do not repeat any other seeded stream
 

@@ -10,8 +10,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from lab.config.schema import WheeledRobotConfig
 from lab.types import Limits
+from robots.wheeled.config import WheeledRobotConfig
 
 WHEEL_WIDTH = 0.04  # [m]
 WHEEL_MASS = 0.3  # [kg] each

@@ -10,15 +10,13 @@ from typing import Any
 import numpy as np
 import pybullet as p
 
-from lab.config.schema import WheeledRobotConfig
 from lab.protocols import Scene
 from lab.types import Command, Family, Limits, Pose, RobotState, TwistCommand
-from robots import ROBOTS
 from robots.rigs import front_rig, rig_from_config
+from robots.wheeled.config import WheeledRobotConfig
 from robots.wheeled.model import WHEEL_FRICTION, declared_limits, geometry, urdf
 
 
-@ROBOTS.register("wheeled")
 class WheeledRobot:
     """A differential-drive base in ``scene.client``, driven by ``TwistCommand`` (``vy`` is ignored).
 

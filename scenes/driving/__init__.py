@@ -1,5 +1,6 @@
 """Driving scenes (``type: driving``): highway-env scenarios with their PyBullet mirror."""
 
-from scenes.driving.scene import DrivingScene
+from lab.lazy import lazy_exports
 
 __all__ = ["DrivingScene"]
+__getattr__ = lazy_exports(__name__, {"DrivingScene": "scenes.driving.scene"})

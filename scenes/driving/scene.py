@@ -13,9 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from lab.config.schema import DrivingSceneConfig
 from lab.types import OccupancyGrid, SceneObject
-from scenes import SCENES
+from scenes.driving.config import DrivingSceneConfig
 from scenes.driving.expert import ExpertPlanner
 from scenes.driving.mirror import Mirror
 from scenes.driving.road import (
@@ -34,7 +33,6 @@ EGO_HEIGHT = 1.5  # [m] box height of every mirrored vehicle
 REACH_SPEED = 40.0  # [m/s] the ego cannot cover more than duration x this (highway-env's MAX_SPEED)
 
 
-@SCENES.register("driving")
 class DrivingScene(PyBulletScene):
     """A highway-env scenario (``cfg.scenario``) built from ``seed`` (``cfg.seed`` overrides it).
 

@@ -12,8 +12,8 @@ import math
 
 import numpy as np
 
-from lab.config.schema import OutdoorSceneConfig
 from scenes.indoor.furniture import DARK, FOLIAGE, PALETTE, Part
+from scenes.outdoor.config import OutdoorSceneConfig
 from scenes.outdoor.landmarks import LANDMARKS
 from scenes.outdoor.plan import SETBACK, SIDEWALK, Area, Bounds, District, Piece, block_grid, recentre
 

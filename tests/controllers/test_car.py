@@ -9,13 +9,15 @@ import pytest
 import controllers
 import robots
 import scenes
+from controllers.car.config import LQRCarControllerConfig
 from controllers.car.lqr import LQRCarController, one_step_lqr
 from controllers.car.pure_pursuit import PurePursuitController
 from lab.bench.track_car import lane_change, lane_keep, track_errors
-from lab.config.schema import CarRobotConfig, DrivingSceneConfig, LQRCarControllerConfig
 from lab.metrics.driving import path_errors
 from lab.testing import track
 from lab.types import Pose, ReferenceSample, RobotState
+from robots.car.config import CarRobotConfig
+from scenes.driving.config import DrivingSceneConfig
 
 
 @pytest.fixture
@@ -89,9 +91,7 @@ def test_stopping_controller_brings_a_slow_car_to_rest():
 
 def test_both_trackers_are_registered_with_their_sections():
     for key, cls in (("lqr", LQRCarController), ("pure_pursuit", PurePursuitController)):
-        from lab.config.schema import CONTROLLER_SECTIONS
-
-        ctrl = controllers.make(CONTROLLER_SECTIONS[key]())
+        ctrl = controllers.make(controllers.default_config(key))
         assert isinstance(ctrl, cls) and ctrl.rate_hz == 10.0
 
 

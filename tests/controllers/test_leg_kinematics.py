@@ -73,8 +73,8 @@ def test_jacobian_matches_finite_differences(q):
 
 def test_fk_and_ik_agree_with_drakes_plant():
     """Drake's own forward kinematics of the A1 URDF (trunk at the origin) gives the same toe centres."""
-    from lab.config.schema import QuadrupedMultibodyConfig
     from robots.quadruped.a1_plant import TOES, build_a1
+    from robots.quadruped.config import QuadrupedMultibodyConfig
 
     a1 = build_a1(QuadrupedMultibodyConfig())
     plant, ctx = a1.plant, a1.context

@@ -8,7 +8,7 @@ import pytest
 
 from controllers import CONTROLLERS
 from controllers.legged import TwistTracker
-from lab.config.schema import TwistTrackerConfig
+from controllers.legged.config import TwistTrackerConfig
 from lab.protocols import Controller
 from lab.testing import assert_tracks, circle, line, make_robot, track
 from lab.types import Pose, ReferenceSample, RobotState, TwistCommand

@@ -19,7 +19,7 @@ from controllers.legged.locomotion import (
     tilt_of,
     tilt_powers,
 )
-from lab.config.schema import QuadrupedRobotConfig
+from robots.quadruped.config import QuadrupedRobotConfig
 
 CFG = QuadrupedRobotConfig(fidelity="multibody")
 DT = 0.002  # [s] 500 Hz, the default controller tick

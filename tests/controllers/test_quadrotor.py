@@ -13,11 +13,12 @@ import pytest
 
 import controllers
 from controllers.quadrotor import SE3Controller, TVLQRController
+from controllers.quadrotor.config import SE3ControllerConfig
 from controllers.quadrotor.flatness import attitude_from_force, rotation_from_rpy, rpy_from_rotation
 from controllers.quadrotor.params import QuadrotorParams, allocate, mix
-from lab.config.schema import SE3ControllerConfig, UavRobotConfig
 from lab.testing import assert_tracks, circle, line, make_robot, step, track
 from lab.types import Pose, ReferenceSample, RobotState, RotorCommand
+from robots.uav.config import UavRobotConfig
 
 UP = Pose(z=1.0)
 PARAMS = QuadrotorParams.from_config(UavRobotConfig())

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from controllers import CONTROLLERS
 from controllers.unicycle import UnicycleController
-from lab.config.schema import UnicycleControllerConfig
+from controllers.unicycle.config import UnicycleControllerConfig
 from lab.protocols import Controller
 from lab.types import Pose, ReferenceSample, RobotState, TwistCommand
 

@@ -115,42 +115,27 @@ def test_hash_changes_with_the_checkpoints_weights_not_its_location(tmp_path):
     assert checkpoint_fingerprint("navfom-tiny") is not None and checkpoint_fingerprint(str(tmp_path / "no")) is None
 
 
-def test_every_shipped_experiment_validates():
-    studies = ROOT / "experiments" / "studies"  # study files, not experiments: tests/lab/studies validates them
-    files = sorted(f for f in (ROOT / "experiments").rglob("*.yaml") if studies not in f.parents)
-    assert len(files) >= 2
-    from lab.data.config import load_collect_config
-    from lab.training.config import load_train_config
-    from lab.training.evaluate import load_eval_config
+def test_every_shipped_file_validates():
+    """Every YAML under experiments/ (discovered, not listed) validates as the kind of file it is."""
+    import yaml
 
-    # data collection, training and evaluation files (experiments/navfom_tiny) have their own schemas
-    others = {
-        "collect.yaml": load_collect_config,
-        "train.yaml": load_train_config,
-        "train_multicam.yaml": load_train_config,
-        "train_dagger.yaml": load_train_config,
-        "train_dagger2.yaml": load_train_config,
-        "train_dagger3.yaml": load_train_config,
-        "train_dagger4.yaml": load_train_config,
-        "collect_dagger4.yaml": load_collect_config,
-        "train_dagger5.yaml": load_train_config,
-        "collect_dagger5.yaml": load_collect_config,
-        "train_dagger6.yaml": load_train_config,
-        "collect_dagger6.yaml": load_collect_config,
-        "train_dagger7.yaml": load_train_config,
-        "collect_dagger7.yaml": load_collect_config,
-        "collect_dagger3.yaml": load_collect_config,
-        "collect_dagger2.yaml": load_collect_config,
-        "collect_dagger.yaml": load_collect_config,
-        "evaluate.yaml": load_eval_config,
-        "validate.yaml": load_eval_config,
-    }
+    from lab.config.files import file_kind, validate_file
+
+    files = sorted((ROOT / "experiments").rglob("*.yaml"))
+    kinds = {}
     for f in files:
-        if f.name in others:
-            assert others[f.name](f), f
-            continue
-        cfg = load_experiment(f)
-        assert cfg.episodes >= 1, f
+        kind = file_kind(yaml.safe_load(f.read_text()))
+        kinds.setdefault(kind, []).append(f.name)
+        if kind == "evaluation":  # its cells name checkpoints a fresh clone has not trained: the file's schema only
+            from lab.training.evaluate import load_eval_config
+
+            assert load_eval_config(f), f
+        else:
+            assert validate_file(f), f
+        if kind == "experiment":
+            assert load_experiment(f).episodes >= 1, f
+    assert {"experiment", "collection", "training", "evaluation", "study", "pretraining"} <= set(kinds)
+    assert len(kinds["experiment"]) >= 20 and len(kinds["training"]) >= 10
 
 
 def test_unwritable_output_is_one_line(tmp_path, capsys):

@@ -9,12 +9,10 @@ from __future__ import annotations
 
 import math
 
-from controllers import CONTROLLERS
-from lab.config.schema import UnicycleControllerConfig
+from controllers.unicycle.config import UnicycleControllerConfig
 from lab.types import ReferenceSample, RobotState, TwistCommand, wrap_angle
 
 
-@CONTROLLERS.register("unicycle")
 class UnicycleController:
     """Tracks a timed reference with a ``TwistCommand`` (forward speed and yaw rate).
 

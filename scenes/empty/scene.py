@@ -4,13 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from lab.config.schema import EmptySceneConfig
 from lab.types import OccupancyGrid
-from scenes import SCENES
+from scenes.empty.config import EmptySceneConfig
 from scenes.world import PyBulletScene, add_floor
 
 
-@SCENES.register("empty")
 class EmptyScene(PyBulletScene):
     """A ``size`` x ``size`` m floor centred on the origin, bordered by nothing."""
 

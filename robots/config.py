@@ -1,0 +1,32 @@
+"""Config sections every body shares: kinematic limits and cameras."""
+
+from __future__ import annotations
+
+from pydantic import Field
+
+from lab.config.fields import bounded
+from lab.config.strict import Section
+
+
+class LimitsConfig(Section):
+    """Kinematic limits, heading frame (forward, lateral, vertical) and yaw."""
+
+    v_max: tuple[bounded(0, 100, open_lo=True), bounded(0, 100, open_lo=True), bounded(0, 100, open_lo=True)] = Field(
+        ..., description="[m/s]"
+    )
+    a_max: tuple[bounded(0, 100, open_lo=True), bounded(0, 100, open_lo=True), bounded(0, 100, open_lo=True)] = Field(
+        ..., description="[m/s^2]"
+    )
+    yaw_rate_max: bounded(0, 50, open_lo=True) = Field(..., description="[rad/s]")
+    yaw_acc_max: bounded(0, 500, open_lo=True) = Field(..., description="[rad/s^2]")
+
+
+class CameraConfig(Section):
+    """One camera of a rig; angles in degrees here for readability, radians in the code."""
+
+    azimuth_deg: float = Field(0.0, ge=-360, le=360, description="0 forward, CCW positive")
+    height: float = Field(0.5, gt=0, le=5.0, description="mount height [m]")
+    pitch_deg: float = Field(0.0, ge=-89, le=89)
+    hfov_deg: float = Field(90.0, gt=10, lt=170)
+    width: int = Field(128, ge=8, le=2048)
+    height_px: int = Field(128, ge=8, le=2048)
