@@ -9,10 +9,11 @@ import pytest
 
 import robots
 import scenes
-from lab.config.schema import CarRobotConfig, DrivingSceneConfig
 from lab.testing import make_robot
 from lab.types import CarCommand, Family, Outcome, Pose, TwistCommand
+from robots.car.config import CarRobotConfig
 from robots.car.model import NUSCENES_AZIMUTHS, declared_limits
+from scenes.driving.config import DrivingSceneConfig
 
 
 @pytest.fixture

@@ -12,11 +12,12 @@ import pytest
 import robots
 import scenes
 from controllers import CONTROLLERS
-from lab.config.schema import EmptySceneConfig, QuadrupedRobotConfig
 from lab.protocols import Embodiment
 from lab.types import Family, Outcome, Pose, TwistCommand
 from robots.quadruped import QuadrupedRobot
+from robots.quadruped.config import QuadrupedRobotConfig
 from robots.quadruped.gait import TILT_GAIN, G
+from scenes.empty.config import EmptySceneConfig
 
 DT = 0.02  # [s] 50 Hz commands, as the default controller sends them
 # The response parameters these tests were worked out for (round numbers; the schema's defaults are the fit to

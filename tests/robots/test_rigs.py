@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from lab.config.schema import CameraConfig
+from robots.config import CameraConfig
 from robots.rigs import front_rig, rig_from_config, surround_rig
 
 

@@ -13,11 +13,13 @@ import pytest
 
 import robots
 import scenes
-from lab.config.schema import EmptySceneConfig, LimitsConfig, UavRobotConfig
 from lab.protocols import Embodiment
 from lab.types import Family, Outcome, Pose, RotorCommand, TwistCommand
+from robots.config import LimitsConfig
 from robots.uav import UavRobot
+from robots.uav.config import UavRobotConfig
 from robots.uav.model import GEAR_HEIGHT, GRAVITY
+from scenes.empty.config import EmptySceneConfig
 
 
 @pytest.fixture(scope="module")

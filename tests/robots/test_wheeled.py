@@ -11,11 +11,13 @@ import pytest
 import robots
 import scenes
 from controllers import CONTROLLERS
-from lab.config.schema import EmptySceneConfig, LimitsConfig, WheeledRobotConfig
 from lab.protocols import Embodiment
 from lab.types import Family, Pose, TwistCommand
+from robots.config import LimitsConfig
 from robots.wheeled import WheeledRobot
+from robots.wheeled.config import WheeledRobotConfig
 from robots.wheeled.model import declared_limits
+from scenes.empty.config import EmptySceneConfig
 
 DT = 0.02  # [s] 50 Hz commands, as the default controller sends them
 

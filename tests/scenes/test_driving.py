@@ -9,9 +9,10 @@ import pytest
 
 import scenes
 from lab.config import ConfigError, validate
-from lab.config.schema import CarRobotConfig, DrivingSceneConfig
 from lab.types import Pose, Rig
+from robots.car.config import CarRobotConfig
 from robots.car.model import default_rig
+from scenes.driving.config import DrivingSceneConfig
 
 SCENARIOS = ("highway", "merge", "roundabout", "intersection")
 

@@ -9,10 +9,10 @@ import pybullet as p
 import pytest
 
 import scenes
-from lab.config.schema import EmptySceneConfig
 from lab.protocols import Scene
 from lab.types import Camera, Pose, Rig
 from scenes.empty import EmptyScene
+from scenes.empty.config import EmptySceneConfig
 
 
 @pytest.fixture(scope="module")

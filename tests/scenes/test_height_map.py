@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 
 import scenes
-from lab.config.schema import EmptySceneConfig, IndoorSceneConfig
 from lab.types import OccupancyGrid
+from scenes.empty.config import EmptySceneConfig
 from scenes.indoor import IndoorScene
+from scenes.indoor.config import IndoorSceneConfig
 from scenes.world import DEFAULT_CEILING, PyBulletScene
 
 

@@ -12,10 +12,10 @@ from hypothesis import strategies as st
 from scipy import ndimage
 
 import scenes
-from lab.config.schema import IndoorSceneConfig
 from lab.protocols import Scene
 from lab.types import Camera, OccupancyGrid, Pose, Rig
 from scenes.indoor import IndoorScene
+from scenes.indoor.config import IndoorSceneConfig
 from scenes.indoor.furniture import CATALOGUE, PALETTE, parts
 from scenes.indoor.layout import generate_layout
 from scenes.indoor.placement import overlap

@@ -10,10 +10,10 @@ import pybullet as p
 import pytest
 
 import scenes
-from lab.config.schema import OutdoorSceneConfig
 from lab.protocols import Scene
 from lab.types import Camera, Pose, Rig
 from scenes.outdoor import OutdoorScene
+from scenes.outdoor.config import OutdoorSceneConfig
 from scenes.outdoor.plan import SETBACK, SIDEWALK
 from scenes.outdoor.query import parse
 from scenes.outdoor.raster import MARGIN

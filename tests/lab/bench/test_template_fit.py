@@ -15,7 +15,7 @@ from lab.bench.template_fit import (
     template_response,
     velocity_rmse,
 )
-from lab.config.schema import QuadrupedRobotConfig
+from robots.quadruped.config import QuadrupedRobotConfig
 
 CFG = QuadrupedRobotConfig()
 T = np.arange(151) / 50.0  # [s] 3 s at 50 Hz, as the fit samples

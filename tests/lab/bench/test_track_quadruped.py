@@ -21,7 +21,7 @@ def test_random_plans_are_forward_sorted_and_indoor_scaled():
 
 def test_cruise_speed_of_a_tracked_line():
     import controllers
-    from lab.config.schema import TwistTrackerConfig
+    from controllers.legged.config import TwistTrackerConfig
 
     robot = make_robot("quadruped")
     try:

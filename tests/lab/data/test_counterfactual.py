@@ -10,13 +10,15 @@ import yaml
 
 import scenes
 from lab import tasks
-from lab.config.schema import ExpertPolicyConfig, IndoorSceneConfig, ObjectGoalTaskConfig
 from lab.data.counterfactual import CounterfactualLabeler, other_labels
+from lab.policies.config import ExpertPolicyConfig
 from lab.policies.expert import ExpertPolicy
 from lab.tasks.base import BodySpec
+from lab.tasks.config import ObjectGoalTaskConfig
 from lab.tasks.visibility import DEFAULT_RIG
 from lab.training.samples import held_out
 from lab.types import Family, Observation, Pose
+from scenes.indoor.config import IndoorSceneConfig
 
 
 @pytest.fixture(scope="module")

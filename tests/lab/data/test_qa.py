@@ -10,7 +10,6 @@ import pybullet as p
 import pytest
 
 import scenes
-from lab.config.schema import EmptySceneConfig, IndoorSceneConfig, OutdoorSceneConfig
 from lab.data.qa import (
     CATEGORY_WORDS,
     NUMBERS,
@@ -25,6 +24,9 @@ from lab.data.qa import (
 )
 from lab.navfom.tokenizer import vocabulary
 from lab.types import Camera, Pose, Rig
+from scenes.empty.config import EmptySceneConfig
+from scenes.indoor.config import IndoorSceneConfig
+from scenes.outdoor.config import OutdoorSceneConfig
 from scenes.rendering import camera_eye_and_target
 
 FRONT = Camera(height=0.6, pitch=math.radians(-10.0))

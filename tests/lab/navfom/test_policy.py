@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from lab import policies
-from lab.config.schema import NavFoMPolicyConfig
+from lab.navfom.policy_config import NavFoMPolicyConfig
 from lab.types import ALPHA_TASK, Camera, Family, Frame, Observation, Pose, Rig, Waypoints
 
 

@@ -10,10 +10,11 @@ import numpy as np
 import pytest
 
 import scenes
-from lab.config.schema import IndoorSceneConfig, OutdoorSceneConfig
 from lab.planning.voxel import VoxelField, VoxelGrid, segment_free, smooth_path
 from lab.planning.voxel_oracle import VoxelGoalOracle
 from lab.types import OccupancyGrid
+from scenes.indoor.config import IndoorSceneConfig
+from scenes.outdoor.config import OutdoorSceneConfig
 
 RES = 0.5  # [m] fine grid
 

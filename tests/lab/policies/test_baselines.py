@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from lab import policies
-from lab.config.schema import ConstantVelocityPolicyConfig, RandomPolicyConfig
+from lab.policies.config import ConstantVelocityPolicyConfig, RandomPolicyConfig
 from lab.types import ALPHA_TASK, Camera, Family, Observation, Pose, Rig
 
 RIG = Rig((Camera(),))
@@ -40,8 +40,8 @@ def test_random_is_seeded_scaled_and_sorted():
 
 
 def test_expert_needs_an_oracle():
-    from lab.config.schema import ExpertPolicyConfig
     from lab.policies.base import PolicyError
+    from lab.policies.config import ExpertPolicyConfig
 
     pol = policies.make(ExpertPolicyConfig(), Family.INDOOR, 0)
     with pytest.raises(PolicyError):
@@ -51,9 +51,9 @@ def test_expert_needs_an_oracle():
 def test_expert_stop_margin_aims_the_oracle_and_none_keeps_the_tasks():
     from scipy.ndimage import distance_transform_edt
 
-    from lab.config.schema import ExpertPolicyConfig
     from lab.planning import GoalOracle
     from lab.policies.base import PolicyError
+    from lab.policies.config import ExpertPolicyConfig
     from lab.types import OccupancyGrid
 
     occ = np.zeros((40, 40), dtype=bool)

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from lab.config import validate
-from lab.config.schema import RemotePolicyConfig
 from lab.policies.base import PolicyError, PolicyUnreachableError
+from lab.policies.config import RemotePolicyConfig
 from lab.policies.remote import RemotePolicy
 from lab.runner.episode import run_episode
 from lab.serve.server import bind

@@ -5,9 +5,9 @@ from __future__ import annotations
 import math
 
 from lab.config import validate
-from lab.config.schema import WindConfig
 from lab.runner.episode import run_episode
 from lab.types import Outcome
+from robots.uav.config import WindConfig
 
 UAV = {
     "seed": 1,

@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from lab.config.schema import NavFoMPolicyConfig
+from lab.navfom.policy_config import NavFoMPolicyConfig
 from lab.serve.app import ServerLimits
 from lab.serve.server import LoopbackServer, build_app
 from lab.types import Camera, Family, Frame, Observation, Pose, Rig

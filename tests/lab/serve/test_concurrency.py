@@ -7,7 +7,7 @@ import threading
 import numpy as np
 import pytest
 
-from lab.config.schema import RemotePolicyConfig
+from lab.policies.config import RemotePolicyConfig
 from lab.policies.remote import RemotePolicy
 from lab.types import Family
 from tests.lab.serve.helpers import TOKEN, TOKEN_ENV, in_process, observations, one_torch_thread, rig, start_server

@@ -7,9 +7,12 @@ import pytest
 
 import scenes
 from lab import policies, tasks
-from lab.config.schema import ExpertPolicyConfig, IndoorSceneConfig, OutdoorSceneConfig, PointGoalTaskConfig
+from lab.policies.config import ExpertPolicyConfig
 from lab.tasks.base import BodySpec
+from lab.tasks.config import PointGoalTaskConfig
 from lab.types import Camera, Family, Observation, Rig
+from scenes.indoor.config import IndoorSceneConfig
+from scenes.outdoor.config import OutdoorSceneConfig
 
 UAV = BodySpec(0.25, Family.UAV)
 

@@ -11,10 +11,11 @@ import pytest
 import scenes
 from lab import tasks
 from lab.config import validate
-from lab.config.schema import DrivingTaskConfig, EmptySceneConfig
 from lab.runner.episode import run_episode
 from lab.tasks.base import BodySpec, TaskSetupError
+from lab.tasks.config import DrivingTaskConfig
 from lab.types import Family, Outcome
+from scenes.empty.config import EmptySceneConfig
 
 MERGE = {
     "name": "merge",

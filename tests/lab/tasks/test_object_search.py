@@ -10,13 +10,14 @@ import pytest
 import scenes
 from lab import tasks
 from lab.config import validate
-from lab.config.schema import IndoorSceneConfig, ObjectSearchTaskConfig
 from lab.runner.episode import run_episode
 from lab.tasks.base import BodySpec, TaskSetupError
+from lab.tasks.config import ObjectSearchTaskConfig
 from lab.tasks.targets import footprint_distance
 from lab.tasks.visibility import DEFAULT_RIG, view_fan
 from lab.tasks.vocabulary import CATEGORY_WORDS, object_phrase, resolve
 from lab.types import Outcome, Pose, RobotState
+from scenes.indoor.config import IndoorSceneConfig
 from scenes.indoor.query import parse
 
 BODY = BodySpec(0.25, rig=DEFAULT_RIG)

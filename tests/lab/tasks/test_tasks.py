@@ -9,9 +9,10 @@ import pytest
 
 import scenes
 from lab import tasks
-from lab.config.schema import IndoorSceneConfig, ObjectGoalTaskConfig, PointGoalTaskConfig
 from lab.tasks.base import BodySpec, TaskSetupError
+from lab.tasks.config import ObjectGoalTaskConfig, PointGoalTaskConfig
 from lab.types import Family
+from scenes.indoor.config import IndoorSceneConfig
 
 RADIUS = BodySpec(0.25)  # a wheeled-robot-sized disc
 
@@ -90,7 +91,7 @@ def test_object_goal_camera_expert_explores_before_it_sees_the_object(scene):
 
 
 def test_object_goal_look_around_turns_left_a_full_circle_then_explores(scene):
-    from lab.config.schema import ExpertPolicyConfig
+    from lab.policies.config import ExpertPolicyConfig
     from lab.policies.expert import TURN_STEP, ExpertPolicy
     from lab.tasks.visibility import DEFAULT_RIG
     from lab.types import Observation, Pose
@@ -144,7 +145,7 @@ def test_object_goal_camera_expert_reaches_the_object():
 
 
 def test_object_goal_camera_expert_stop_margin_reaches_seen_objects(scene):
-    from lab.config.schema import ExpertPolicyConfig
+    from lab.policies.config import ExpertPolicyConfig
     from lab.policies.expert import ExpertPolicy
 
     task = _unseen_start(scene, ObjectGoalTaskConfig(expert_view="cameras", min_distance=2.0))

@@ -12,12 +12,13 @@ import pytest
 import scenes
 from lab import tasks
 from lab.config import ConfigError, validate
-from lab.config.schema import IndoorSceneConfig, TrackingTaskConfig
 from lab.metrics.following import following, tracking_rate
 from lab.runner.episode import run_episode
 from lab.tasks.base import BodySpec, TaskSetupError
+from lab.tasks.config import TrackingTaskConfig
 from lab.tasks.visibility import DEFAULT_RIG
 from lab.types import Outcome, Pose, RobotState
+from scenes.indoor.config import IndoorSceneConfig
 from scenes.indoor.furniture import PALETTE
 
 BODY = BodySpec(0.25, rig=DEFAULT_RIG)

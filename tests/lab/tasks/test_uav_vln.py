@@ -7,11 +7,12 @@ import pytest
 
 import scenes
 from lab import tasks
-from lab.config.schema import OutdoorSceneConfig, UavVlnTaskConfig
 from lab.tasks.base import BodySpec, TaskSetupError
+from lab.tasks.config import UavVlnTaskConfig
 from lab.tasks.route import arc_length
 from lab.tasks.uav_vln import NAMES, landmark_phrase
 from lab.types import Family
+from scenes.outdoor.config import OutdoorSceneConfig
 from scenes.outdoor.query import parse
 
 UAV = BodySpec(0.25, Family.UAV)

@@ -9,14 +9,15 @@ import pytest
 import scenes
 from lab import tasks
 from lab.config import validate
-from lab.config.schema import IndoorSceneConfig, VLNTaskConfig
 from lab.metrics.navigation import ndtw
 from lab.runner.episode import run_episode
 from lab.tasks.base import BodySpec, TaskSetupError
+from lab.tasks.config import VLNTaskConfig
 from lab.tasks.instructions import turn_word
 from lab.tasks.route import arc_length
 from lab.tasks.vocabulary import resolve
 from lab.types import Family, Outcome
+from scenes.indoor.config import IndoorSceneConfig
 
 BODY = BodySpec(0.25)
 SCENE = IndoorSceneConfig(rooms=5, size=(10.0, 8.0), furniture_per_room=3)

@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from lab.config.schema import WheeledRobotConfig
 from lab.testing import references as refs
 from lab.types import Pose
+from robots.wheeled.config import WheeledRobotConfig
 from robots.wheeled.model import declared_limits
 
 ALL = {
