@@ -93,13 +93,11 @@ def test_robot_conforms(key):
         assert abs(s0.pose.z - z0) < 0.01
         controller = controllers.make(controllers.default_config(robot.default_controller))
         assert isinstance(controller, Controller)
-        if hasattr(controller, "bind"):
-            controller.bind(robot)
+        controller.bind(robot)
         from lab.testing import line
 
         ref = line(1.0, 0.3, start=s0.pose)
-        if hasattr(controller, "set_reference"):
-            controller.set_reference(ref)
+        controller.set_reference(ref)
         for _ in range(round(1.0 * controller.rate_hz)):  # one second of closed loop
             state = robot.state()
             cmd = controller.command(state, ref.sample(state.t))
@@ -109,8 +107,7 @@ def test_robot_conforms(key):
         assert robot.state().t == pytest.approx(1.0, abs=robot.physics_dt)
         moved = robot.state().pose.as_array()[:2] - s0.pose.as_array()[:2]
         assert moved @ np.array([math.cos(0.3), math.sin(0.3)]) > 0.02  # it moved along the reference
-        if hasattr(robot, "failure"):
-            assert robot.failure() is None
+        assert robot.failure() is None
     finally:
         scene.close()
 

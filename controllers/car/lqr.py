@@ -24,6 +24,7 @@ import numpy as np
 
 from controllers.car.common import Bicycle, axle_track, lateral_errors, nearest_time, rear_axle
 from controllers.car.config import LQRCarControllerConfig
+from lab.protocols import Controller
 from lab.types import CarCommand, ReferenceSample, RobotState, wrap_angle
 
 
@@ -44,7 +45,7 @@ def one_step_lqr(
     return -np.linalg.solve(B.T @ Q @ B + R, B.T @ Q @ e)
 
 
-class LQRCarController:
+class LQRCarController(Controller):
     """nuPlan's LQR tracker (see the module docstring); ``bind(robot)`` reads the car's bicycle parameters."""
 
     def __init__(self, cfg: LQRCarControllerConfig | None = None) -> None:

@@ -14,13 +14,14 @@ import numpy as np
 
 from controllers.car.common import Bicycle, axle_track, lateral_errors, nearest_time, rear_axle
 from controllers.car.config import PurePursuitControllerConfig
+from lab.protocols import Controller
 from lab.types import CarCommand, ReferenceSample, RobotState
 
 SEARCH_DT = 0.05  # [s] step of the search along the reference for the look-ahead point
 SEARCH_T = 6.0  # [s] how far along the reference it is searched
 
 
-class PurePursuitController:
+class PurePursuitController(Controller):
     """Pure pursuit with a speed loop (see the module docstring); ``bind(robot)`` reads the bicycle."""
 
     def __init__(self, cfg: PurePursuitControllerConfig | None = None) -> None:

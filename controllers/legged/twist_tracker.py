@@ -5,10 +5,11 @@ from __future__ import annotations
 import math
 
 from controllers.legged.config import TwistTrackerConfig
+from lab.protocols import Controller
 from lab.types import ReferenceSample, RobotState, TwistCommand, wrap_angle
 
 
-class TwistTracker:
+class TwistTracker(Controller):
     """Tracks a timed reference with a ``TwistCommand`` (vx, vy, wz), using the body's lateral authority.
 
     A legged body can step sideways, so the law needs no nonholonomic terms. In the world frame::

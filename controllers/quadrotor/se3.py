@@ -31,6 +31,7 @@ import numpy as np
 from controllers.quadrotor.config import SE3ControllerConfig
 from controllers.quadrotor.flatness import attitude_from_force, rotation_from_rpy
 from controllers.quadrotor.params import QuadrotorParams, allocate
+from lab.protocols import Controller
 from lab.types import ReferenceSample, RobotState, RotorCommand
 from robots.uav.config import UavRobotConfig
 
@@ -41,7 +42,7 @@ RATE_FF_MAX = 6.0
 ACC_FF_MAX = 60.0
 
 
-class SE3Controller:
+class SE3Controller(Controller):
     """Tracks a timed reference (position, velocity, acceleration, jerk, yaw and its rates) with rotor thrusts.
 
     Frame parameters come from :meth:`bind` (the runner calls ``controller.bind(robot)`` when a controller has

@@ -24,12 +24,13 @@ from controllers.quadrotor.config import TVLQRControllerConfig
 from controllers.quadrotor.flatness import rpy_rates
 from controllers.quadrotor.nominal import nominal, yaw_frame
 from controllers.quadrotor.params import QuadrotorParams
+from lab.protocols import Controller
 from lab.timing.reference import TimedReference
 from lab.types import ReferenceSample, RobotState, RotorCommand, wrap_angle
 from robots.uav.config import UavRobotConfig
 
 
-class TVLQRController:
+class TVLQRController(Controller):
     """Drake's finite-horizon LQR along the reference given to :meth:`set_reference`.
 
     Conventions for the runner: ``bind(robot)`` once (frame parameters; unbound, a default

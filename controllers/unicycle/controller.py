@@ -10,10 +10,11 @@ from __future__ import annotations
 import math
 
 from controllers.unicycle.config import UnicycleControllerConfig
+from lab.protocols import Controller
 from lab.types import ReferenceSample, RobotState, TwistCommand, wrap_angle
 
 
-class UnicycleController:
+class UnicycleController(Controller):
     """Tracks a timed reference with a ``TwistCommand`` (forward speed and yaw rate).
 
     With the errors in the robot's frame (``e_x`` along the heading, ``e_y`` to the left, ``e_theta`` the

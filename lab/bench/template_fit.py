@@ -85,7 +85,7 @@ def measure(robot, name: str, u: tuple[float, float, float], gait_period: float)
     p = np.asarray(poses)
     # Lateral offset from the start heading's line (the sway of a forward walk).
     lateral = -np.sin(p[0, 2]) * (p[:, 0] - p[0, 0]) + np.cos(p[0, 2]) * (p[:, 1] - p[0, 1])
-    fell = hasattr(robot, "failure") and robot.failure() is not None
+    fell = robot.failure() is not None
     t = np.arange(len(rows)) * dt
     return StepResponse(
         name, np.asarray(u), t, _moving_mean(np.asarray(rows), window), np.asarray(heights), lateral, fell, wall

@@ -46,7 +46,7 @@ class RunnerConfig(Section):
 
 
 class ExecutionConfig(Section):
-    """How plans reach the body (``lab.runner.planning``).
+    """How plans reach the body (``lab.runner.execution``).
 
     ``sync``: the policy answers at once, in zero simulated time (the idealised loop). ``async`` (DESIGN.md): the
     body keeps tracking its current reference while a plan is computed from an observation taken at ``t_obs``;

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from lab.data.config import PlanNoise, QAConfig
+from lab.policies.wrapper import PolicyWrapper
 from lab.types import Observation, Waypoints
 
 
@@ -55,7 +56,7 @@ def perturb_plan(points: np.ndarray, yaw: float, lateral: float) -> np.ndarray:
     return out
 
 
-class RecordingPolicy:
+class RecordingPolicy(PolicyWrapper):
     """Wraps a policy (the expert), records each step, optionally executes noisy plans or a learner's plans.
 
     Args:
@@ -81,6 +82,7 @@ class RecordingPolicy:
         learner_probability: float = 0.0,
         labelers: list[Any] | None = None,
     ) -> None:
+        super().__init__(inner)
         self.inner = inner
         self.labelers = list(labelers or [])
         self.learner = learner
@@ -92,9 +94,6 @@ class RecordingPolicy:
         self.recording = Recording()
         self.recording.labelers = self.labelers
         self._rig = None
-
-    def __getattr__(self, name: str) -> Any:  # e.g. ``concurrent``: behave as the wrapped policy does
-        return getattr(self.inner, name)
 
     def reset(self, instruction: str, rig: Any, oracle: Any = None) -> None:
         self.recording.instruction = instruction

@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from lab.config.schema import MetricsConfig
+from lab.policies.wrapper import PolicyWrapper
 from lab.types import VALID_DIMS, Frame, Observation, Rig
 
 FAR_FRACTION = 0.999  # depth at the far plane (within this) is no hit
@@ -128,10 +129,10 @@ def plan_clearance(
     return min(ClearanceChecker(cloud).min_distance(plan_path(points, cfg.path_step, planar)), cfg.max_range)
 
 
-class PredictedCollisionProbe:
+class PredictedCollisionProbe(PolicyWrapper):
     """Wraps a policy: every plan it returns is checked against its observation's point cloud.
 
-    Anything else (``concurrent``, ``close``, ...) is the wrapped policy's.
+    Anything else (``concurrent``, ``close``, ...) is the wrapped policy's (:class:`PolicyWrapper`).
 
     Args:
         policy: The policy the loop calls.
@@ -140,15 +141,12 @@ class PredictedCollisionProbe:
     """
 
     def __init__(self, policy: Any, cfg: MetricsConfig, robot: Any) -> None:
-        self.policy = policy
+        super().__init__(policy)
         self.cfg = cfg
         self.clearance = cfg.clearance if cfg.clearance is not None else float(robot.radius)
         self.planar = not VALID_DIMS[robot.family][2]
         self.self_radius = float(robot.radius)
         self.clearances: list[float] = []  # [m] one per checked plan
-
-    def __getattr__(self, name: str) -> Any:
-        return getattr(self.__dict__["policy"], name)
 
     def reset(self, *args: Any, **kwargs: Any) -> None:
         self.clearances = []
@@ -166,7 +164,7 @@ class PredictedCollisionProbe:
 
     def episode_stats(self) -> dict[str, float]:
         """The predicted-collision figures (module docstring), plus the wrapped policy's own."""
-        out = dict(self.policy.episode_stats()) if hasattr(self.policy, "episode_stats") else {}
+        out = dict(self.policy.episode_stats())
         c = np.asarray(self.clearances, dtype=float)
         hits = int(np.sum(c < self.clearance))
         out.update(

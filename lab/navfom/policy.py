@@ -12,10 +12,11 @@ import numpy as np
 
 from lab.navfom.policy_config import NavFoMPolicyConfig
 from lab.policies.base import PolicyError
+from lab.protocols import Policy
 from lab.types import VALID_DIMS, Family, Observation, Rig, Waypoints
 
 
-class NavFoMPolicy:
+class NavFoMPolicy(Policy):
     """Runs a NavFoM checkpoint (or a preset with random weights) on the lab's observations.
 
     Args:

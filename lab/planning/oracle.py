@@ -5,10 +5,11 @@ from __future__ import annotations
 import numpy as np
 
 from lab.planning.geodesic import GeodesicField, free_space
+from lab.protocols import Oracle
 from lab.types import OccupancyGrid
 
 
-class GoalOracle:
+class GoalOracle(Oracle):
     """Privileged shortest-path knowledge of one goal.
 
     Two fields share the free space of a disc of ``robot_radius``:
@@ -98,3 +99,7 @@ class GoalOracle:
         region (an object goal, as Habitat's ObjectNav measures it to the object's view points)."""
         d = self.distance(xy)
         return max(d - self.success_radius, 0.0) if self.spl_to_region else d
+
+    def distance_field(self) -> np.ndarray:
+        """The geodesic field to the target over the grid [m] (the plots draw its success contour)."""
+        return self.target.distance

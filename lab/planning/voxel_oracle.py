@@ -7,9 +7,10 @@ import math
 import numpy as np
 
 from lab.planning.voxel import VoxelField, VoxelGrid, segment_free
+from lab.protocols import Oracle
 
 
-class VoxelGoalOracle:
+class VoxelGoalOracle(Oracle):
     """Privileged 3-D shortest-path knowledge of a point goal, with :class:`lab.planning.GoalOracle`'s interface.
 
     The field's sources are the free voxels of the 3 x 3 x 3 box around the goal, each starting at its straight

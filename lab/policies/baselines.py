@@ -6,10 +6,11 @@ import numpy as np
 
 from lab.policies.base import default_spacing
 from lab.policies.config import ConstantVelocityPolicyConfig, RandomPolicyConfig
+from lab.protocols import Policy
 from lab.types import ALPHA_TASK, NUM_WAYPOINTS, VALID_DIMS, Family, Observation, Rig, Waypoints
 
 
-class ConstantVelocityPolicy:
+class ConstantVelocityPolicy(Policy):
     """Waypoints evenly spaced straight ahead (optionally on an arc): what a blind model would repeat."""
 
     def __init__(self, cfg: ConstantVelocityPolicyConfig, family: Family, seed: int) -> None:
@@ -29,7 +30,7 @@ class ConstantVelocityPolicy:
         return Waypoints(self._plan, VALID_DIMS[self.family], observation.pose, observation.t)
 
 
-class RandomPolicy:
+class RandomPolicy(Policy):
     """Uniform normalised waypoints in ``[-1, 1]`` (x in ``[0, 1]`` when forward-only) times ``alpha_task``,
     sorted by x so each plan is a path, not a scatter."""
 

@@ -15,14 +15,14 @@ import numpy as np
 
 from lab.policies.base import PolicyError, default_spacing
 from lab.policies.config import ExpertPolicyConfig
-from lab.protocols import Oracle
+from lab.protocols import Oracle, Policy
 from lab.types import NUM_WAYPOINTS, VALID_DIMS, Family, Observation, Rig, Waypoints, wrap_angle
 
 TURN_STEP = math.radians(15.0)  # the paper's atomic turn
 LOOKAHEAD = 0.4  # [m] the heading test looks this far along the path
 
 
-class ExpertPolicy:
+class ExpertPolicy(Policy):
     """Privileged expert: needs the task's oracle at ``reset``."""
 
     def __init__(self, cfg: ExpertPolicyConfig, family: Family, seed: int) -> None:
@@ -36,17 +36,18 @@ class ExpertPolicy:
         if oracle is None:
             raise PolicyError("the expert policy needs the task's oracle")
         if self.stop_margin is not None:
-            if not hasattr(oracle, "aim"):
-                raise PolicyError(f"stop_margin: this task's oracle ({type(oracle).__name__}) sets its own stop")
-            oracle.aim(self.stop_margin)  # only the expert reads at_goal / path: success is the task's radius
+            try:
+                oracle.aim(self.stop_margin)  # only the expert reads at_goal / path: success is the task's radius
+            except ValueError as exc:
+                raise PolicyError(str(exc)) from None
         self.oracle = oracle
 
     def act(self, observation: Observation) -> Waypoints:
         assert self.oracle is not None, "reset() first"
         pose = observation.pose
         valid = VALID_DIMS[self.family]
-        if hasattr(self.oracle, "expert_waypoints"):  # an oracle that plans itself (driving: IDM + MOBIL)
-            world = self.oracle.expert_waypoints(observation.t)
+        world = self.oracle.expert_waypoints(observation.t)  # an oracle that plans itself (driving: IDM + MOBIL)
+        if world is not None:
             return Waypoints(pose.to_body(world), valid, pose, observation.t)
         here = pose.as_array()[:3] if valid[2] else pose.xy
         path = self.oracle.path(here)

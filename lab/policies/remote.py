@@ -2,7 +2,7 @@
 
 Each episode is one server-side session: the server keeps the frame history and runs BATS, the robot sends
 only the current frames (JPEG, or lossless PNG), the instruction and the observation time, and gets back 8
-waypoints for that time. The policy itself is synchronous; ``lab.runner.planning`` calls it from a
+waypoints for that time. The policy itself is synchronous; ``lab.runner.execution`` calls it from a
 background thread so the body keeps moving while a request is in flight.
 
 Failures: a server that cannot be reached after the client's retries raises
@@ -25,10 +25,11 @@ import numpy as np
 
 from lab.policies.base import PolicyError, PolicyUnreachableError
 from lab.policies.config import RemotePolicyConfig
+from lab.protocols import Policy
 from lab.types import NUM_WAYPOINTS, VALID_DIMS, Family, Observation, Rig, Waypoints
 
 
-class RemotePolicy:
+class RemotePolicy(Policy):
     """Plans by asking a policy server; without ``cfg.url`` it first serves ``cfg.local`` on loopback.
 
     Args:
@@ -38,7 +39,7 @@ class RemotePolicy:
     """
 
     # act() reads only its observation and its session: the asynchronous planner may run it in a background
-    # thread while the world moves on (lab.runner.planning).
+    # thread while the world moves on (lab.runner.execution).
     concurrent = True
 
     def __init__(self, cfg: RemotePolicyConfig, family: Family, seed: int) -> None:

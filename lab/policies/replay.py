@@ -34,6 +34,8 @@ from typing import Any
 import numpy as np
 
 from lab.policies.config import ReplayPolicyConfig
+from lab.policies.wrapper import PolicyWrapper
+from lab.protocols import Policy
 from lab.types import ALPHA_TASK, NUM_WAYPOINTS, VALID_DIMS, Family, Observation, Pose, Rig, Waypoints
 
 
@@ -141,15 +143,15 @@ def _family_of_run(npz: Path) -> Family:
     return Family.INDOOR
 
 
-class ReplayRecorder:
+class ReplayRecorder(PolicyWrapper):
     """Wraps a policy for one episode and keeps every plan it returns, body frame, exactly.
 
     Use ``run_episode(cfg, i, wrap_policy=recorder.wrap)``, then :meth:`recording`.
     """
 
     def __init__(self, source: str = "") -> None:
+        super().__init__(None)
         self.source = source
-        self.policy: Any = None
         self.family = Family.INDOOR
         self._plans: list[np.ndarray] = []
         self._t: list[float] = []
@@ -159,9 +161,6 @@ class ReplayRecorder:
         """The ``wrap_policy`` hook of ``run_episode``."""
         self.policy, self.family, self._valid = policy, robot.family, VALID_DIMS[robot.family]
         return self
-
-    def __getattr__(self, name: str) -> Any:
-        return getattr(self.__dict__["policy"], name)
 
     def reset(self, *args: Any, **kwargs: Any) -> None:
         self._plans, self._t = [], []
@@ -182,7 +181,7 @@ class ReplayRecorder:
         return Recording(arr, np.asarray(t, dtype=float), self._valid, self.family, self.source)
 
 
-class ReplayPolicy:
+class ReplayPolicy(Policy):
     """Plays a recording back, one plan per call (module docstring)."""
 
     def __init__(self, cfg: ReplayPolicyConfig, family: Family, seed: int) -> None:

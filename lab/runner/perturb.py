@@ -1,6 +1,6 @@
 """Sim-to-real perturbations in the closed loop: what the body's sensors, actuators and model get wrong.
 
-The episode loop (``lab.runner.episode``) calls one :class:`Perturbations` per episode at five places:
+The episode loop (``lab.runner.episode``) calls one :class:`Perturbations` per episode at four places:
 
 - :meth:`Perturbations.render`: frames are rendered from a rig whose cameras are offset by the extrinsic error
   (``perturb.camera``), then Gaussian noise is added to the RGB (``image_noise_std``, intensity units) and the
@@ -17,9 +17,9 @@ The episode loop (``lab.runner.episode``) calls one :class:`Perturbations` per e
   the world with the odometry-to-world transform of the moment each reference first took over, so tracking
   error is the physical distance from the path the body was asked to follow (drift since that moment counts,
   drift before it does not: that shows in the task metrics).
-- :func:`apply_mass_mismatch`: the true mass and inertia are scaled after the body is built, while the planner's
-  limits and the controller's model stay the nominal ones (wheeled: the chassis in PyBullet; UAV: Drake's
-  plant rebuilt with the scaled frame, rotor thrust bound unchanged).
+- mass mismatch is the body's own :meth:`lab.protocols.Embodiment.scale_mass`: the true mass and inertia are
+  scaled after the body is built, while the planner's limits and the controller's model stay the nominal ones
+  (wheeled: the chassis in PyBullet; UAV: Drake's plant rebuilt with the scaled frame).
 
 Every hook returns its input unchanged when its knob is at the default, so a run with the default section is
 the same run, bit for bit, as one without it. Draws come from generators seeded with
@@ -227,39 +227,3 @@ class Perturbations:
             return {}
         err = np.asarray(self._drift_err) if self._drift_err else np.zeros(1)
         return {"odometry_error_final": float(err[-1]), "odometry_error_max": float(err.max())}
-
-
-def apply_mass_mismatch(robot: Any, scale: float) -> None:
-    """Scale the true mass and inertia of ``robot`` by ``scale``; its limits and its config stay nominal.
-
-    Call before ``robot.reset``. Wheeled: the chassis link's mass and inertia in PyBullet. UAV: the Drake plant
-    rebuilt with the scaled frame (the rotors' thrust bound is the robot's, unchanged; the controller's model is
-    ``robot.cfg``, nominal).
-
-    Raises:
-        ValueError: For a body without a mass to scale.
-    """
-    if scale == 1.0:
-        return
-    kind = getattr(getattr(robot, "cfg", None), "type", None)
-    if kind == "uav":
-        from robots.uav.dynamics import QuadrotorDynamics
-
-        cfg = robot.cfg
-        heavy = cfg.model_copy(update={"mass": cfg.mass * scale, "inertia": tuple(i * scale for i in cfg.inertia)})
-        robot.dynamics = QuadrotorDynamics(heavy, robot.physics_dt, robot.wind)
-        return
-    if kind == "wheeled":
-        import pybullet as p
-
-        info = p.getDynamicsInfo(robot.body_id, -1, physicsClientId=robot.client)
-        mass, inertia = info[0], info[2]
-        p.changeDynamics(
-            robot.body_id,
-            -1,
-            mass=mass * scale,
-            localInertiaDiagonal=[i * scale for i in inertia],
-            physicsClientId=robot.client,
-        )
-        return
-    raise ValueError(f"perturb.mass_scale: {type(robot).__name__} has no mass to scale")

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lab.planning import GoalOracle
+from lab.protocols import Task
 from lab.types import VALID_DIMS, Family, Pose, Rig, RobotState
 
 
@@ -35,7 +36,7 @@ class TaskSetupError(RuntimeError):
     """The scene offers no valid episode for this task (e.g. no such object); recorded as an outcome."""
 
 
-class GoalTask:
+class GoalTask(Task):
     """A task whose goal is a region around a target; subclasses choose the target and the instruction.
 
     Attributes:

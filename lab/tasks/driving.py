@@ -27,6 +27,7 @@ from lab.metrics.driving import (
     pdms,
     time_to_collision,
 )
+from lab.protocols import Oracle, Task
 from lab.tasks.base import BodySpec, TaskSetupError
 from lab.tasks.config import DrivingTaskConfig
 from lab.types import NUM_WAYPOINTS, WAYPOINT_DT, Family, Outcome, Pose, RobotState
@@ -34,7 +35,7 @@ from lab.types import NUM_WAYPOINTS, WAYPOINT_DT, Family, Outcome, Pose, RobotSt
 GOAL_RADIUS = 5.0  # [m] oracle success: the drive came this close to the goal point
 
 
-class DrivingOracle:
+class DrivingOracle(Oracle):
     """Privileged knowledge of a driving episode: the route, the goal point on it, and the expert's plans."""
 
     def __init__(self, scene, goal_s: float, waypoint_dt: float) -> None:
@@ -78,7 +79,7 @@ class DrivingOracle:
         return self.distance(xy) <= GOAL_RADIUS
 
 
-class DrivingTask:
+class DrivingTask(Task):
     """See the module docstring. Needs a driving scene (``scene.type: driving``) and a car."""
 
     dims = 2

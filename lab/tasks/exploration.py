@@ -22,6 +22,7 @@ import numpy as np
 from scipy import ndimage
 
 from lab.planning import GeodesicField, GoalOracle
+from lab.protocols import Oracle
 from lab.tasks.route import wall_cost
 from lab.tasks.targets import object_goal_oracle
 from lab.tasks.visibility import box_points, view_fan, visible
@@ -41,7 +42,7 @@ LOOK_AROUND = 2 * math.pi  # [rad] the look-around turn: a full circle
 LOOK_AHEAD = 0.5
 
 
-class SearchOracle:
+class SearchOracle(Oracle):
     """Explore-then-approach oracle of one object search episode.
 
     Args:
@@ -142,6 +143,10 @@ class SearchOracle:
     def target(self):
         """The goal oracle's field to the target (the plots draw its success contour; 2-D goals only)."""
         return self.goal.target
+
+    def distance_field(self) -> np.ndarray | None:
+        """The goal oracle's field [m] (2-D goals only)."""
+        return self.goal.distance_field()
 
     @property
     def looking_around(self) -> bool:

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from lab.planning import GeodesicField
+from lab.protocols import Oracle
 from lab.tasks.route import arc_length, leg, wall_cost
 from lab.tasks.visibility import DEFAULT_RIG
 from scenes import people
@@ -41,7 +42,7 @@ YIELD_CLEAR = 1.5  # [m] the person walks on before the body stops stepping asid
 SHORTCUT_STRIDE = 4  # trail points skipped between the shortcut tests (every 0.2 m)
 
 
-class FollowOracle:
+class FollowOracle(Oracle):
     """Oracle interface over a :class:`lab.tasks.tracking.TrackingTask`'s target trail (see the module doc)."""
 
     def __init__(self, task: Any) -> None:

@@ -14,6 +14,7 @@ import numpy as np
 
 from lab.metrics.navigation import resample
 from lab.planning.geodesic import GeodesicField
+from lab.protocols import Oracle
 from lab.types import OccupancyGrid
 
 WINDOW = 3.0  # [m] of route ahead of the progress searched for the body's nearest point (no skipping loops)
@@ -55,7 +56,7 @@ def arc_length(points: np.ndarray) -> np.ndarray:
     return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
 
 
-class RouteOracle:
+class RouteOracle(Oracle):
     """Follows ``route`` ``(K, D)`` [m] to its end; ``goal`` (a goal oracle of the end point) measures.
 
     The oracle is stateful over an episode: each :meth:`path` query moves the progress to the route point
@@ -83,6 +84,10 @@ class RouteOracle:
     def target(self):
         """The goal oracle's field to the target (the plots draw its success contour; 2-D goals only)."""
         return self.goal.target
+
+    def distance_field(self) -> np.ndarray | None:
+        """The goal oracle's field [m] (2-D goals only)."""
+        return self.goal.distance_field()
 
     @property
     def length(self) -> float:

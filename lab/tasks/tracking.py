@@ -19,6 +19,7 @@ import math
 import numpy as np
 
 from lab.metrics.following import following, in_band, tracking_rate
+from lab.protocols import Task
 from lab.tasks.base import BodySpec, TaskSetupError
 from lab.tasks.config import TrackingTaskConfig
 from lab.tasks.follow_oracle import FollowOracle
@@ -45,7 +46,7 @@ SETUP_TRIES = 200
 ROOM_INSET = 0.6  # [m] people walk to points at least this far inside a room's walls
 
 
-class TrackingTask:
+class TrackingTask(Task):
     """Follow a walking person for the episode; success when following at the end.
 
     Attributes:

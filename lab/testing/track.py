@@ -87,12 +87,10 @@ def track(
     q0 = reference.q[0]
     robot.reset(Pose(float(q0[0]), float(q0[1]), float(q0[2]), float(q0[3])))
     controller.reset()
-    # The runner's conventions: a controller that needs the body's parameters has ``bind(robot)``, one that
-    # plans along the whole reference (TVLQR) has ``set_reference(reference)``.
-    if hasattr(controller, "bind"):
-        controller.bind(robot)
-    if hasattr(controller, "set_reference"):
-        controller.set_reference(reference)
+    # The Controller protocol, as the runner calls it: bind the body's parameters, then the whole reference
+    # (both no-ops for controllers that subclass lab.protocols.Controller without needing them).
+    controller.bind(robot)
+    controller.set_reference(reference)
     times, executed, wanted, commands = [], [], [], []
     wall = time.perf_counter()
     for k in range(steps + 1):

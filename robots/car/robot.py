@@ -6,6 +6,7 @@ import math
 from dataclasses import replace
 from typing import Any
 
+from lab.protocols import Embodiment
 from lab.types import CarCommand, Command, Family, Limits, Outcome, Pose, RobotState
 from robots.car.config import CarRobotConfig
 from robots.car.model import CAMERA_FAR, declared_limits, default_rig, geometry, mount_offset
@@ -13,7 +14,7 @@ from robots.car.world import SceneWorld, StandaloneWorld
 from robots.rigs import camera_from_config
 
 
-class CarRobot:
+class CarRobot(Embodiment):
     """The ego vehicle of a driving scene (or of a private road in any other scene), driven by ``CarCommand``.
 
     ``advance(dt)`` steps highway-env: in a driving scene, whole control steps of the scene (its

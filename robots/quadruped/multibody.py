@@ -16,6 +16,7 @@ import numpy as np
 
 from controllers.legged.leg_kinematics import standing_joint_angles
 from controllers.legged.locomotion import TrotController
+from lab.protocols import Embodiment
 from lab.types import Command, Family, Limits, Outcome, Pose, RobotState, TwistCommand, wrap_angle
 from robots.quadruped.a1_plant import A1Plant, build_a1
 from robots.quadruped.config import QuadrupedRobotConfig
@@ -61,7 +62,7 @@ def rot_to_rpy(rot: np.ndarray) -> tuple[float, float, float]:
     return roll, pitch, yaw
 
 
-class MultibodyQuadruped:
+class MultibodyQuadruped(Embodiment):
     """The Unitree A1 (12 actuated joints, 12.46 kg) on Drake, driven by ``TwistCommand`` through its trot.
 
     Dynamics: ``robots.quadruped.a1_plant`` stepped at ``multibody.time_step`` (``physics_dt``) by a Drake

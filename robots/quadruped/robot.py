@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from lab.protocols import Embodiment
 from lab.types import Camera, Command, Family, Limits, Outcome, Pose, Rig, RobotState, TwistCommand, wrap_angle
 from robots.quadruped.config import QuadrupedRobotConfig
 from robots.quadruped.gait import GaitOffsets, leg_angles, offsets
@@ -54,7 +55,7 @@ def checked_twist(command: Command, body: str) -> TwistCommand:
     return command
 
 
-class QuadrupedRobot:
+class QuadrupedRobot(Embodiment):
     """A quadruped driven by ``TwistCommand`` (body-frame vx, vy, wz) through its locomotion controller.
 
     Dynamics: the template of ``robots.quadruped.template`` in a Drake ``Simulator`` (third-order Runge-Kutta,

@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from lab.protocols import Embodiment
 from lab.types import Camera, Command, Family, Outcome, Pose, Rig, RobotState, RotorCommand, wrap_angle
 from robots.rigs import rig_from_config
 from robots.uav.config import UavRobotConfig
@@ -38,7 +39,7 @@ def default_rig(radius: float) -> Rig:
     )
 
 
-class UavRobot:
+class UavRobot(Embodiment):
     """A quadrotor driven by ``RotorCommand`` (four thrusts [N], Drake's rotor order, see ``robots.uav.model``).
 
     The reported pose is the centre of mass, world frame, with roll, pitch and yaw (``R = Rz Ry Rx``, yaw
@@ -81,6 +82,13 @@ class UavRobot:
         self.reset(Pose(z=1.0))
 
     # -- Embodiment protocol
+    def scale_mass(self, scale: float) -> None:
+        """Drake's plant rebuilt with mass and inertia times ``scale``; the rotors' thrust bound and the
+        controller's model (``self.cfg``) stay nominal."""
+        cfg = self.cfg
+        heavy = cfg.model_copy(update={"mass": cfg.mass * scale, "inertia": tuple(i * scale for i in cfg.inertia)})
+        self.dynamics = QuadrotorDynamics(heavy, self.physics_dt, self.wind)
+
     def reset(self, pose: Pose) -> None:
         """Hover at rest at ``pose`` (on the landing gear if ``pose.z`` is lower), rotors at hover thrust, clock 0."""
         x = np.zeros(12)

@@ -10,14 +10,14 @@ from typing import Any
 import numpy as np
 import pybullet as p
 
-from lab.protocols import Scene
+from lab.protocols import Embodiment, Scene
 from lab.types import Command, Family, Limits, Pose, RobotState, TwistCommand
 from robots.rigs import front_rig, rig_from_config
 from robots.wheeled.config import WheeledRobotConfig
 from robots.wheeled.model import WHEEL_FRICTION, declared_limits, geometry, urdf
 
 
-class WheeledRobot:
+class WheeledRobot(Embodiment):
     """A differential-drive base in ``scene.client``, driven by ``TwistCommand`` (``vy`` is ignored).
 
     Wheels run under PyBullet velocity motors whose force is the motor torque limit, so the body accelerates
@@ -104,6 +104,18 @@ class WheeledRobot:
                 )
 
     # -- Embodiment protocol
+    def scale_mass(self, scale: float) -> None:
+        """The chassis link's true mass and inertia times ``scale`` in PyBullet; limits and config stay nominal."""
+        info = p.getDynamicsInfo(self.body_id, -1, physicsClientId=self.client)
+        mass, inertia = info[0], info[2]
+        p.changeDynamics(
+            self.body_id,
+            -1,
+            mass=mass * scale,
+            localInertiaDiagonal=[i * scale for i in inertia],
+            physicsClientId=self.client,
+        )
+
     def reset(self, pose: Pose) -> None:
         """Place the base at rest at ``pose`` (its floor point), wheels still, command zero, clock at 0 s."""
         quat = p.getQuaternionFromEuler([pose.roll, pose.pitch, pose.yaw])

@@ -7,6 +7,7 @@ import pytest
 
 from lab import policies
 from lab.policies.config import ConstantVelocityPolicyConfig, RandomPolicyConfig
+from lab.protocols import Oracle
 from lab.types import ALPHA_TASK, Camera, Family, Observation, Pose, Rig
 
 RIG = Rig((Camera(),))
@@ -70,7 +71,7 @@ def test_expert_stop_margin_aims_the_oracle_and_none_keeps_the_tasks():
     policies.make(ExpertPolicyConfig(stop_margin=0.45), Family.INDOOR, 0).reset("go", RIG, oracle=deeper)
     assert deeper.goal_radius == pytest.approx(0.55)
 
-    class NoAim:
+    class NoAim(Oracle):
         def distance(self, xy):
             return 0.0
 

@@ -12,7 +12,7 @@ import scenes
 from lab.config import validate
 from lab.config.schema import OdometryDriftConfig, PerturbationConfig
 from lab.runner.episode import run_episode
-from lab.runner.perturb import ActuatorFilter, OdometryDrift, Perturbations, apply_mass_mismatch
+from lab.runner.perturb import ActuatorFilter, OdometryDrift, Perturbations
 from lab.types import Pose, RobotState, RotorCommand, TwistCommand
 from tests.lab.runner.conftest import EASY, make_cfg
 
@@ -121,7 +121,7 @@ def test_mass_mismatch_slows_the_wheeled_base_and_sinks_the_uav():
         scene = scenes.make(validate({"scene": {"type": "empty"}}).scene, 0)
         try:
             robot = robots.make(validate({}).robot, scene)
-            apply_mass_mismatch(robot, scale)
+            robot.scale_mass(scale)
             robot.reset(Pose())
             for _ in range(5):  # 0.1 s of full forward command: torque-limited acceleration ~ 1 / mass
                 robot.apply(TwistCommand(2.0))
@@ -137,7 +137,7 @@ def test_mass_mismatch_slows_the_wheeled_base_and_sinks_the_uav():
         scene = scenes.make(cfg.scene, 0)
         try:
             robot = robots.make(cfg.robot, scene)
-            apply_mass_mismatch(robot, scale)
+            robot.scale_mass(scale)
             robot.reset(Pose(z=3.0))  # rotors at the nominal hover thrust
             robot.advance(0.5)
             return 3.0 - robot.state().pose.z

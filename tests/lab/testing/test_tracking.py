@@ -14,6 +14,7 @@ import pytest
 
 from controllers.unicycle import UnicycleController
 from lab.testing import assert_tracks, circle, figure_eight, line, make_robot, step, track, turn
+from lab.protocols import Controller
 from lab.types import Pose, TwistCommand
 
 
@@ -85,7 +86,7 @@ def test_an_infeasible_reference_fails_with_the_numbers(robot):
 # --- README example: how a user tests their own controller -------------------------------------------------
 
 
-class PointFollower:
+class PointFollower(Controller):
     """A user's simple controller: feed the reference speed forward, steer onto the reference point."""
 
     rate_hz = 20.0

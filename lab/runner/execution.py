@@ -7,9 +7,9 @@ starts where the body is, not where it was when the observation was taken.
 
 - :class:`SyncPlanner` (``execution.mode: sync``): the policy answers in zero simulated time, every
   ``1 / policy_hz``. This is the loop as it always was.
-- :class:`AsyncPlanner` (``execution.mode: async``; DESIGN.md): the plan is due at the first control step at or
-  after ``t_obs + latency_s + U(0, jitter_s)``, in simulated time, whatever the wall clock did; until then the
-  body tracks its current reference. A policy that declares ``concurrent = True`` (its ``act`` reads only the
+- :class:`AsyncPlanner` (``execution.mode: async``; docs/architecture.md): the plan is due at the first control
+  step at or after ``t_obs + latency_s + U(0, jitter_s)``, in simulated time, whatever the wall clock did; until
+  then the body tracks its current reference. A policy that declares ``concurrent = True`` (its ``act`` reads only the
   observation and its own state: the remote policy, whose call is network I/O) runs in a background thread
   while the loop steps physics; on reaching the due step the loop waits for the real answer if it is not
   there yet. Any other policy runs at the observation, inline, and its plan is held back until due: in
@@ -138,14 +138,12 @@ class _Planner:
     def metrics(self) -> dict[str, float]:
         """The request log's figures plus the policy's own (``episode_stats()``, e.g. a remote session's)."""
         out = self.log.metrics()
-        if hasattr(self.policy, "episode_stats"):
-            out.update(self.policy.episode_stats())
+        out.update(self.policy.episode_stats())
         return out
 
     def close(self) -> None:
-        """Release the policy's resources (its ``close()``, when it has one: connections, a loopback server)."""
-        if hasattr(self.policy, "close"):
-            self.policy.close()
+        """Release the policy's resources (its ``close()``: connections, a loopback server)."""
+        self.policy.close()
 
 
 class SyncPlanner(_Planner):
@@ -194,7 +192,7 @@ class AsyncPlanner(_Planner):
         super().__init__(policy, steps_per_plan)
         self.dt, self.cfg = dt, cfg
         self._rng = np.random.default_rng([cfg.seed, episode_seed])
-        concurrent = bool(getattr(policy, "concurrent", False))
+        concurrent = bool(policy.concurrent)
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="navlab-planner") if concurrent else None
         self._pending: _InFlight | None = None
 

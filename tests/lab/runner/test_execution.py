@@ -10,8 +10,9 @@ import pytest
 from lab.config import ConfigError, validate
 from lab.config.schema import ExecutionConfig
 from lab.policies.base import PolicyError
+from lab.protocols import Policy
 from lab.runner.episode import run_episode
-from lab.runner.planning import AsyncPlanner, SyncPlanner, make_planner, resolve_mode
+from lab.runner.execution import AsyncPlanner, SyncPlanner, make_planner, resolve_mode
 from lab.types import Family, Observation, Outcome, Pose, Rig, Waypoints
 from tests.lab.runner.conftest import EASY
 
@@ -22,7 +23,7 @@ def _cfg(**execution):
     return validate({**EASY, "execution": execution})
 
 
-class _Stub:
+class _Stub(Policy):
     """A policy that answers its call count (x = calls) after ``sleep`` seconds of wall time."""
 
     concurrent = True  # run in the planner's background thread, as the remote policy does
