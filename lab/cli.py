@@ -37,12 +37,14 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--episodes", type=int, default=None, help="shorthand for --set episodes=N")
     run.add_argument("--video", action="store_true", help="shorthand for --set output.video=true")
     run.add_argument("--quiet", action="store_true", help="no progress bar or table")
+    run.set_defaults(func=_run)
 
     val = sub.add_parser(
         "validate", help="check a file without running it: experiment, sweep, study, collection, training, evaluation"
     )
     add_config_args(val)
     val.add_argument("--print", dest="show", action="store_true", help="print the resolved config")
+    val.set_defaults(func=_validate)
 
     serve_cli.add_parser(sub)
     study_cli.add_parser(sub)
@@ -72,6 +74,7 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument(
         "--robot", choices=["uav", "wheeled", "quadruped", "car"], default="uav", help="body of `bench track`"
     )
+    bench.set_defaults(func=_bench_command)
     return parser
 
 
@@ -91,57 +94,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SystemExit as exc:  # argparse already printed its one-line usage error
         return int(exc.code or 0)
     try:
-        if args.command == "validate":  # any lab file: experiment, sweep, study, collection, training, evaluation
-            from lab.config.files import validate_file
-
-            print(validate_file(args.file, args.overrides, args.show))
-            return 0
-        if args.command == "run":
-            overrides = list(args.overrides)
-            if args.episodes is not None:
-                overrides.append(f"episodes={args.episodes}")
-            if args.video:
-                overrides.append("output.video=true")
-            raw = load_raw(args.file, overrides)
-            if "sweep" in raw:  # a sweep file runs as a sweep (local process pool)
-                return sweep_cli.run_raw(raw, args.out, quiet=args.quiet)
-            cfg = load_experiment(args.file, overrides)
-            from lab.runner.experiment import run_experiment
-
-            result = run_experiment(cfg, args.out, quiet=args.quiet)
-            print(f"results: {result.run_dir}")
-            return 0
-        if args.command == "serve":
-            return serve_cli.run(args)
-        if args.command == "study":
-            return study_cli.run(args)
-        if args.command == "collect":
-            return collect_cli.run(args)
-        if args.command == "train":
-            return train_cli.run(args)
-        if args.command == "pretrain":
-            return pretrain_cli.run(args)
-        if args.command == "evaluate":
-            return train_cli.run_eval(args)
-        if args.command == "sweep":
-            return sweep_cli.run(args)
-        if args.command == "report":
-            return report_cli.run_report(args)
-        if args.command == "export":
-            return report_cli.run_export(args)
-        if args.command == "bench":
-            if args.name == "probe":
-                from lab.bench import probe as bench_probe
-
-                kwargs = {"corpus": args.corpus} if args.corpus else {}
-                bench_probe.main(towers=args.towers, out=args.out, **kwargs)
-                return 0
-            if args.name == "train":
-                from lab.bench import train as bench_train
-
-                bench_train.main(args.data, **({"steps": args.n} if args.n else {}))
-                return 0
-            return _bench(args.name, args.n, args.robot)
+        return int(args.func(args))
     except ConfigError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_USAGE
@@ -155,6 +108,48 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("interrupted: finished episodes are saved; run the same command again to resume", file=sys.stderr)
         return 130
     return 0
+
+
+def _validate(args: argparse.Namespace) -> int:
+    """``navlab validate``: any lab file (experiment, sweep, study, collection, training, evaluation)."""
+    from lab.config.files import validate_file
+
+    print(validate_file(args.file, args.overrides, args.show))
+    return 0
+
+
+def _run(args: argparse.Namespace) -> int:
+    """``navlab run``: an experiment, or a sweep file as a sweep (local process pool)."""
+    overrides = list(args.overrides)
+    if args.episodes is not None:
+        overrides.append(f"episodes={args.episodes}")
+    if args.video:
+        overrides.append("output.video=true")
+    raw = load_raw(args.file, overrides)
+    if "sweep" in raw:
+        return sweep_cli.run_raw(raw, args.out, quiet=args.quiet)
+    cfg = load_experiment(args.file, overrides)
+    from lab.runner.experiment import run_experiment
+
+    result = run_experiment(cfg, args.out, quiet=args.quiet)
+    print(f"results: {result.run_dir}")
+    return 0
+
+
+def _bench_command(args: argparse.Namespace) -> int:
+    """``navlab bench NAME``."""
+    if args.name == "probe":
+        from lab.bench import probe as bench_probe
+
+        kwargs = {"corpus": args.corpus} if args.corpus else {}
+        bench_probe.main(towers=args.towers, out=args.out, **kwargs)
+        return 0
+    if args.name == "train":
+        from lab.bench import train as bench_train
+
+        bench_train.main(args.data, **({"steps": args.n} if args.n else {}))
+        return 0
+    return _bench(args.name, args.n, args.robot)
 
 
 def _bench(name: str, n: int | None, robot: str = "uav") -> int:

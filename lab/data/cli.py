@@ -15,6 +15,7 @@ def add_parser(sub) -> None:
     p.add_argument("--out", default=None, help="dataset directory (default: the file's `out`)")
     p.add_argument("--workers", type=int, default=None, help="parallel rollout processes")
     p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -9,7 +9,6 @@ independent (their seeds derive from the source seed and index), so they run in 
 from __future__ import annotations
 
 from collections.abc import Iterator
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -188,15 +187,11 @@ def rollout(job: EpisodeJob) -> EpisodeData:
 
 
 def _results(jobs: list[EpisodeJob], workers: int) -> Iterator[EpisodeData]:
-    """Rollouts in job order (parallel when ``workers > 1``; spawned workers: simulators dislike fork)."""
-    if workers <= 1 or len(jobs) <= 1:
-        for job in jobs:
-            yield rollout(job)
-        return
-    import multiprocessing as mp
+    """Rollouts in job order, on the sweep's executors (a pool of spawned workers when ``workers > 1``)."""
+    from lab.sweep.executors import map_jobs
 
-    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
-        yield from pool.map(rollout, jobs, chunksize=1)
+    executor = "pool" if workers > 1 else "serial"
+    return map_jobs(rollout, jobs, executor, workers, ordered=True, label=lambda j: f"episode {j.key}")
 
 
 def collect(cfg: CollectConfig, base_dir: str | Path = ".", quiet: bool = False) -> dict[str, Any]:

@@ -18,6 +18,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="render the lab corpus and pretrain the DINOv2 / SigLIP vision towers (resumes every stage)",
     )
     _args(p)
+    p.set_defaults(func=run)
 
 
 def _args(p: argparse.ArgumentParser) -> None:

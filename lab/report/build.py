@@ -113,6 +113,19 @@ def build_report(
         ),
         Heading("Results per cell"),
     )
+    _cell_tables(rep, cells)
+    _body_section(rep, run, note)
+    _swept_section(rep, run, note, swept)
+    _trajectory_section(rep, run, note)
+    if extra:
+        rep.add(*extra)
+    if run.warnings:
+        rep.add(Heading("Warnings", 3), Text("\n\n".join(run.warnings)))
+    return rep
+
+
+def _cell_tables(rep: Report, cells: list[CellData]) -> None:
+    """Task and execution metrics per cell, and the outcome counts."""
     cols = ("cell", "overrides", "ran")
     for spec, caption in ((TASK_METRICS, "task metrics"), (EXECUTION_METRICS, "execution metrics")):
         table = _metric_table(cells, spec, f"{caption}; {CI_NOTE}", cols)
@@ -129,48 +142,57 @@ def build_report(
                 "episodes per outcome",
             ),
         )
-    bodies = run.bodies()
-    if len(bodies) > 1:
-        pooled = _pooled(run)
-        rep.add(Heading("Per body"))
-        for spec in (TASK_METRICS, EXECUTION_METRICS):
-            table = _metric_table(pooled, spec, f"cells pooled by body; {CI_NOTE}", ("body", "episodes"))
-            if table is not None:
-                rep.add(table)
-        png = _figure(run, note, "per_body", figures.body_bars, cells, PLOT_METRICS)
+
+
+def _body_section(rep: Report, run: RunData, note: Warn) -> None:
+    """Cells pooled by body, when the run has more than one."""
+    if len(run.bodies()) <= 1:
+        return
+    pooled = _pooled(run)
+    rep.add(Heading("Per body"))
+    for spec in (TASK_METRICS, EXECUTION_METRICS):
+        table = _metric_table(pooled, spec, f"cells pooled by body; {CI_NOTE}", ("body", "episodes"))
+        if table is not None:
+            rep.add(table)
+    png = _figure(run, note, "per_body", figures.body_bars, run.cells, PLOT_METRICS)
+    if png:
+        rep.add(Figure(png, "metrics per body (cells pooled by robot.type), mean and 95% CI", "per_body"))
+
+
+def _swept_section(rep: Report, run: RunData, note: Warn, swept: list[str]) -> None:
+    """Metrics against each swept variable."""
+    if not swept:
+        return
+    rep.add(Heading("Metrics against each swept variable"))
+    for i, path in enumerate(swept):
+        png = _figure(run, note, f"vs_{path}", figures.metric_vs_variable, run.cells, path, PLOT_METRICS)
         if png:
-            rep.add(Figure(png, "metrics per body (cells pooled by robot.type), mean and 95% CI", "per_body"))
-    if swept:
-        rep.add(Heading("Metrics against each swept variable"))
-        for i, path in enumerate(swept):
-            png = _figure(run, note, f"vs_{path}", figures.metric_vs_variable, cells, path, PLOT_METRICS)
-            if png:
-                caption = f"metrics against {path}: mean and 95% CI, pooled over the other swept variables"
-                rep.add(Figure(png, caption, f"vs_{i}_{path}"))
-    trajectory_blocks = []
+            caption = f"metrics against {path}: mean and 95% CI, pooled over the other swept variables"
+            rep.add(Figure(png, caption, f"vs_{i}_{path}"))
+
+
+def _trajectory_section(rep: Report, run: RunData, note: Warn) -> None:
+    """Paths over the maps and tracking error against time."""
+    cells = run.cells
+    blocks = []
     png = _figure(run, note, "trajectories", figures.trajectory_grid, cells)
     if png:
         shown = min(len(cells), figures.MAX_PANELS)
         caption = (
             f"executed (solid) and reference (dashed) paths over the occupancy map, first episode of {shown} cell(s)"
         )
-        trajectory_blocks.append(Figure(png, caption, "trajectories"))
+        blocks.append(Figure(png, caption, "trajectories"))
     png = _figure(run, note, "trajectories_overlay", figures.trajectory_overlay, cells)
     if png:
-        trajectory_blocks.append(Figure(png, "episode 0 of every cell on its shared map", "trajectories_overlay"))
-    if trajectory_blocks:
-        rep.add(Heading("Trajectories over maps"), *trajectory_blocks)
+        blocks.append(Figure(png, "episode 0 of every cell on its shared map", "trajectories_overlay"))
+    if blocks:
+        rep.add(Heading("Trajectories over maps"), *blocks)
     png = _figure(run, note, "tracking", figures.tracking_error_plot, cells)
     if png:
         rep.add(
             Heading("Tracking error against time"),
             Figure(png, "position tracking error |executed - reference| per episode and its mean per cell", "tracking"),
         )
-    if extra:
-        rep.add(*extra)
-    if run.warnings:
-        rep.add(Heading("Warnings", 3), Text("\n\n".join(run.warnings)))
-    return rep
 
 
 def write_report(

@@ -24,6 +24,8 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     exp.add_argument("run_dir", help="a run directory (holds results.db)")
     exp.add_argument("--format", choices=["parquet", "csv"], default="parquet")
     exp.add_argument("--out", default=None, help="output file (default: RUN_DIR/results.<format>)")
+    rep.set_defaults(func=run_report)
+    exp.set_defaults(func=run_export)
 
 
 def _check_run_dir(path: str) -> Path | None:

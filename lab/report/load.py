@@ -163,25 +163,25 @@ def episode_arrays_problem(data: dict[str, Any]) -> str | None:
             return f"{key} has shape {a.shape}, expected ({k}, 4) like t {t.shape}"
     if "collision" in data and data["collision"].shape != (k,):
         return f"collision has shape {data['collision'].shape}, expected ({k},)"
-    if any(key in data for key in MAP_KEYS):
-        missing = [key for key in MAP_KEYS if key not in data]
-        if missing:
-            return f"a map without {', '.join(missing)}"
-        occ, extent, start = data["map_occupied"], data["map_extent"], data["map_start"]
-        if occ.ndim != 2 or occ.size == 0:
-            return f"map_occupied has shape {occ.shape}, expected a 2-D grid"
-        if (
-            extent.shape != (4,)
-            or not np.all(np.isfinite(extent))
-            or not (extent[0] < extent[1] and extent[2] < extent[3])
-        ):
-            return f"map_extent is not (xmin, xmax, ymin, ymax): {np.array2string(extent.ravel()[:8])}"
-        if start.ndim != 1 or len(start) < 2 or not np.all(np.isfinite(start)):
-            return f"map_start has shape {start.shape}, expected (3,) finite"
-        for key in ("map_goal_points", "map_shortest_path"):
-            a = data.get(key)
-            if a is not None and a.size and (a.ndim != 2 or a.shape[1] < 2):
-                return f"{key} has shape {a.shape}, expected (N, 2)"
+    return _map_problem(data) if any(key in data for key in MAP_KEYS) else None
+
+
+def _map_problem(data: dict[str, Any]) -> str | None:
+    """What is wrong with an episode's map arrays (``map_*``), or None."""
+    missing = [key for key in MAP_KEYS if key not in data]
+    if missing:
+        return f"a map without {', '.join(missing)}"
+    occ, extent, start = data["map_occupied"], data["map_extent"], data["map_start"]
+    if occ.ndim != 2 or occ.size == 0:
+        return f"map_occupied has shape {occ.shape}, expected a 2-D grid"
+    if extent.shape != (4,) or not np.all(np.isfinite(extent)) or not (extent[0] < extent[1] and extent[2] < extent[3]):
+        return f"map_extent is not (xmin, xmax, ymin, ymax): {np.array2string(extent.ravel()[:8])}"
+    if start.ndim != 1 or len(start) < 2 or not np.all(np.isfinite(start)):
+        return f"map_start has shape {start.shape}, expected (3,) finite"
+    for key in ("map_goal_points", "map_shortest_path"):
+        a = data.get(key)
+        if a is not None and a.size and (a.ndim != 2 or a.shape[1] < 2):
+            return f"{key} has shape {a.shape}, expected (N, 2)"
     return None
 
 

@@ -1,4 +1,9 @@
-"""Running an experiment: episodes in order, each stored as it finishes; resumable; summary at the end."""
+"""Running an experiment: episodes in order, each stored as it finishes; resumable; summary at the end.
+
+A single run takes the sweep's path on its serial executor (:func:`lab.sweep.executors.stream`, one cell):
+the same task renders each episode's files and returns its row, and this driver writes both, in the single
+run's layout (``<run dir>/episodes/``, ``config.yaml``, ``results.db``).
+"""
 
 from __future__ import annotations
 
@@ -32,8 +37,7 @@ def run_experiment(cfg: ExperimentConfig, root: str | Path | None = None, quiet:
     from rich.console import Console
 
     from lab.progress import progress_bar
-    from lab.results.artifacts import plot_topdown, save_trajectories, save_video
-    from lab.runner.episode import episode_seed, run_episode
+    from lab.sweep.executors import stream
 
     console = Console(quiet=quiet)
     h = config_hash(cfg)
@@ -48,18 +52,11 @@ def run_experiment(cfg: ExperimentConfig, root: str | Path | None = None, quiet:
             console.print(f"[dim]resuming: {len(done)} episode(s) already in {run_dir / 'results.db'}[/dim]")
         with progress_bar(console, quiet) as progress:
             bar = progress.add_task(cfg.name, total=len(todo), last="")
-            for i in todo:
-                rec = run_episode(cfg, i, record_video=cfg.output.video)
-                stem = run_dir / "episodes" / f"{i:05d}"
-                if rec.arrays:
-                    if cfg.output.save_trajectories:
-                        save_trajectories(rec, stem.with_suffix(".npz"))
-                    if cfg.output.plot:
-                        plot_topdown(rec, stem.with_name(stem.name + "_topdown.png"))
-                    if cfg.output.video and rec.frames:
-                        save_video(rec.frames, stem.with_name(stem.name + "_camera"), cfg.output.video_fps)
-                store.add(h, i, episode_seed(cfg.seed, i), rec.outcome.value, rec.reason, rec.instruction, rec.metrics)
-                progress.update(bar, advance=1, last=f"ep {i}: {rec.outcome.value}")
+            for res in stream([(cfg, 0, i) for i in todo], "serial"):
+                for fname, data in res.files.items():  # files first: a row is only written once they exist
+                    (run_dir / "episodes" / fname).write_bytes(data)
+                store.add(h, res.episode, res.seed, res.outcome, res.reason, res.instruction, res.metrics)
+                progress.update(bar, advance=1, last=f"ep {res.episode}: {res.outcome}")
         rows = store.rows(h)
     finally:
         store.close()

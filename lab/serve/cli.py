@@ -70,6 +70,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--max-cameras", type=_positive(int), default=9)
     p.add_argument("--log-level", choices=["critical", "error", "warning", "info", "debug"], default="info")
     p.add_argument("--access-log", action="store_true", help="log every request")
+    p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:

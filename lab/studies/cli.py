@@ -19,6 +19,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_override_arg(p, "base.policy.type=navfom")
     add_executor_args(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:

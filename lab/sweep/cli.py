@@ -68,6 +68,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", default=None, help="root of run directories (default: output.dir)")
     add_executor_args(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar or table")
+    p.set_defaults(func=run)
 
 
 def executor_of(args: argparse.Namespace) -> str:

@@ -95,23 +95,8 @@ def expand(sweep: dict[str, Any] | None) -> list[Cell]:
     paths = _flatten(body)
     if not paths:
         raise ConfigError("sweep: no config paths to sweep")
-    for path, values in paths.items():
-        if not isinstance(values, list):
-            raise ConfigError(f"sweep.{path}: must be a list of values, got {type(values).__name__} {values!r}")
-        if not values:
-            raise ConfigError(f"sweep.{path}: empty list (a sweep axis needs at least one value)")
-    grouped: dict[str, int] = {}
-    for g, group in enumerate(groups):
-        for path in group:
-            if path not in paths:
-                raise ConfigError(f"sweep.zip[{g}]: {path} is not a swept path")
-            if path in grouped:
-                raise ConfigError(f"sweep.zip[{g}]: {path} is already in zip group {grouped[path]}")
-            grouped[path] = g
-        lengths = {p: len(paths[p]) for p in group}
-        if len(set(lengths.values())) > 1:
-            detail = ", ".join(f"{p} has {n}" for p, n in lengths.items())
-            raise ConfigError(f"sweep.zip[{g}]: lists must have equal lengths ({detail})")
+    _check_axes(paths)
+    grouped = _check_groups(groups, paths)
     axes: list[list[dict[str, Any]]] = []  # per axis: the override mapping of each of its positions
     placed: set[int] = set()
     for path, values in paths.items():
@@ -128,6 +113,32 @@ def expand(sweep: dict[str, Any] | None) -> list[Cell]:
         overrides = {k: v for part in combo for k, v in part.items()}
         cells.append(Cell(i, overrides, label_of(overrides)))
     return cells
+
+
+def _check_axes(paths: dict[str, Any]) -> None:
+    """Every swept path holds a non-empty list."""
+    for path, values in paths.items():
+        if not isinstance(values, list):
+            raise ConfigError(f"sweep.{path}: must be a list of values, got {type(values).__name__} {values!r}")
+        if not values:
+            raise ConfigError(f"sweep.{path}: empty list (a sweep axis needs at least one value)")
+
+
+def _check_groups(groups: list[list[str]], paths: dict[str, Any]) -> dict[str, int]:
+    """``{path: zip group}``; every zipped path is swept, in one group, with lists of one length per group."""
+    grouped: dict[str, int] = {}
+    for g, group in enumerate(groups):
+        for path in group:
+            if path not in paths:
+                raise ConfigError(f"sweep.zip[{g}]: {path} is not a swept path")
+            if path in grouped:
+                raise ConfigError(f"sweep.zip[{g}]: {path} is already in zip group {grouped[path]}")
+            grouped[path] = g
+        lengths = {p: len(paths[p]) for p in group}
+        if len(set(lengths.values())) > 1:
+            detail = ", ".join(f"{p} has {n}" for p, n in lengths.items())
+            raise ConfigError(f"sweep.zip[{g}]: lists must have equal lengths ({detail})")
+    return grouped
 
 
 def _zip_groups(spec: Any) -> list[list[str]]:

@@ -18,6 +18,7 @@ def add_parser(sub) -> None:
     p = sub.add_parser("train", help="train NavFoM on collected data (resumes from the latest checkpoint)")
     _args(p)
     p.add_argument("--nproc", type=int, default=1, help="data-parallel processes (launched with torchrun)")
+    p.set_defaults(func=run)
 
 
 def _args(p: argparse.ArgumentParser) -> None:
@@ -71,6 +72,7 @@ def add_eval_parser(sub) -> None:
     p.add_argument("--quick", action="store_true", help="quick_episodes per cell instead of episodes")
     add_executor_args(p)
     p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=run_eval)
 
 
 def run_eval(args: argparse.Namespace) -> int:
