@@ -2,19 +2,10 @@
 
 Image QA asks about what ONE camera image at a pose shows ("what colour is the chair in front of you?" ->
 "red"); video QA asks about a clip of the trajectory ("which room was first?" -> "kitchen"). Answers come from
-the scene's object metadata (category, colour, room) and the lab's visibility test (``lab.tasks.visibility``:
-the camera frustum and PyBullet rays), so an answer is true of the rendered frames, not merely of the map.
-
-Two grades of "seen", per camera and object:
-
-* *clear*: the object's box centre lies inside the central ``CENTRE_FOV`` share of the frustum, within
-  ``max_range`` [m] of the camera with a free line of sight (``line_of_sight``), and at least ``CLEAR_HITS``
-  of the rays cast through a 4 x 4 x 4 grid of probe points in its box first hit the object itself (its
-  surface, not air between a chair's legs nor a wall in front, fills a fair part of its box's image). Only
-  clear objects are asked about.
-* *glimpsed*: any probe point lies in the camera's pinhole frustum (out to the far plane) with nothing in front
-  of it. A glimpsed but unclear object makes a question ambiguous, so
-  questions it could confuse are not asked; "no" answers need the thing not even glimpsed.
+the scene's object metadata (category, colour, room) and the lab's visibility test
+(:func:`lab.tasks.visibility.look`: the pinhole frustum and PyBullet rays), so an answer is true of the rendered
+frames, not merely of the map. Only *clear* objects are asked about; a *glimpsed* but unclear object makes a
+question ambiguous, so questions it could confuse are not asked; "no" answers need the thing not even glimpsed.
 
 Every word of every question and answer is in the tiny tokenizer's vocabulary
 (:func:`lab.navfom.tokenizer.vocabulary`), so the tiny model never sees ``<unk>``: categories the vocabulary
@@ -28,7 +19,6 @@ when nothing can be asked.
 
 from __future__ import annotations
 
-import math
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -37,13 +27,11 @@ from typing import Literal
 
 import numpy as np
 
-from lab.types import Camera, Pose, Rig, SceneObject
+from lab.tasks.visibility import Seen, look
+from lab.types import Camera, Pose, Rig
 
 MAX_RANGE_INDOOR = 6.0  # [m] farthest clear object indoors (a 0.45 m chair still spans ~6 px at 128 px, 90 deg)
 MAX_RANGE_OUTDOOR = 30.0  # [m] outdoors and on roads: buildings and cars are metres wide
-CENTRE_FOV = 0.85  # share of the FoV the centre of a clear object must lie in (not cut by the image edge)
-MIN_PIXELS = 60.0  # [px] of the image an askable object covers, about (8 x 8 px of a 128 x 128 frame)
-CLEAR_HITS = 12  # of the 64 probe rays at an object (through its box) whose first hit is the object itself
 ROOM_MARGIN = 0.2  # [m] a pose counts as in a room this far inside its wall centre lines (doorways flicker)
 
 # Catalogue names the vocabulary lacks, renamed to the word an instruction would use (scenes.indoor.query
@@ -127,164 +115,6 @@ def _scene_type(scene) -> str:
     return str(getattr(getattr(scene, "cfg", None), "type", ""))
 
 
-# -- visibility ---------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class _Seen:
-    """How one object shows in one camera image: ``clear`` (askable) or merely ``glimpsed`` (any of it)."""
-
-    obj: SceneObject
-    clear: bool
-    glimpsed: bool
-
-
-# Probe grid over an object's bounding box, as fractions of its half extents: 4 x 4 x 4 points, the outer
-# ones near the faces, so a sliver of the object showing past an occluder still catches some rays.
-_FRACTIONS = np.array([-0.95, -0.32, 0.32, 0.95])
-_GRID = np.stack(np.meshgrid(_FRACTIONS, _FRACTIONS, _FRACTIONS, indexing="ij"), axis=-1).reshape(-1, 3)
-_CORNERS = np.array([[x, y, z] for x in (-1.0, 1.0) for y in (-1.0, 1.0) for z in (-1.0, 1.0)])
-
-
-def _box_world(obj: SceneObject, fractions: np.ndarray) -> np.ndarray:
-    """World points ``(N, 3)`` [m] at ``fractions`` ``(N, 3)`` of the object's half extents, in its box frame."""
-    c, s = math.cos(obj.yaw), math.sin(obj.yaw)
-    local = fractions * np.asarray(obj.half_extents)
-    return np.column_stack(
-        [
-            obj.position[0] + c * local[:, 0] - s * local[:, 1],
-            obj.position[1] + s * local[:, 0] + c * local[:, 1],
-            obj.position[2] + local[:, 2],
-        ]
-    )
-
-
-def _probe_points(obj: SceneObject) -> np.ndarray:
-    """``(65, 3)`` world points [m]: the box centre, then the 64 points of the probe grid."""
-    return _box_world(obj, np.vstack([[0.0, 0.0, 0.0], _GRID]))
-
-
-def _box_blocks(eye: np.ndarray, pts: np.ndarray, obj: SceneObject) -> np.ndarray:
-    """True for segments ``eye -> pts`` ``(N, 3)`` that pass through ``obj``'s bounding box (slab test)."""
-    c, s = math.cos(obj.yaw), math.sin(obj.yaw)
-    rot = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])  # world -> object frame
-    o = rot @ (eye - np.asarray(obj.position))
-    d = (pts - eye) @ rot.T
-    d = np.where(np.abs(d) < 1e-12, 1e-12, d)  # a segment parallel to a face: a huge slab parameter, not NaN
-    half = np.asarray(obj.half_extents)
-    t1, t2 = (-half - o) / d, (half - o) / d
-    lo, hi = np.minimum(t1, t2).max(axis=1), np.maximum(t1, t2).min(axis=1)
-    return (lo <= hi) & (hi > 0.0) & (lo < 1.0 - 1e-6)
-
-
-@cache
-def _has_collision(client: int, body_id: int) -> bool:
-    """Whether ``body_id`` has a collision shape, i.e. whether PyBullet rays can hit it at all."""
-    import pybullet as p
-
-    return bool(p.getCollisionShapeData(body_id, -1, physicsClientId=client))
-
-
-def _rays(client: int, eye: np.ndarray, pts: np.ndarray, obj: SceneObject, others: Sequence[SceneObject]):
-    """Cast rays from ``eye`` through ``pts`` ``(N, 3)`` of ``obj`` and on past the far side of its box.
-
-    Returns:
-        ``(sight, surface)``: whether nothing else stands between the eye and each point, and whether the ray's
-        first hit is ``obj`` itself (the object's own surface shows at that point of the image). A body without
-        a collision shape (the driving mirror's cars) cannot be hit; then the other objects' bounding boxes
-        are the occluders and ``surface`` equals ``sight``.
-    """
-    import pybullet as p
-
-    d = pts - eye
-    dist = np.linalg.norm(d, axis=1)
-    reach = dist + 2.0 * float(np.linalg.norm(obj.half_extents)) + 0.1  # [m] beyond the box's far side
-    ends = eye + d / np.maximum(dist, 1e-9)[:, None] * reach[:, None]
-    hits = p.rayTestBatch([list(eye)] * len(pts), ends.tolist(), physicsClientId=client)
-    body = np.array([h[0] for h in hits])
-    frac = np.array([h[2] if h[0] >= 0 else 1.0 for h in hits])
-    surface = body == obj.body_id
-    sight = surface | (frac >= dist / reach - 1e-6)  # the first hit, if any, lies beyond the point
-    if not _has_collision(client, obj.body_id):
-        for other in others:
-            if other is not obj and sight.any():
-                sight &= ~_box_blocks(eye, pts, other)
-        surface = sight
-    return sight, surface
-
-
-def _camera_coords(cam: Camera, pose: Pose, pts: np.ndarray) -> np.ndarray:
-    """World points ``(N, 3)`` [m] in the camera's optical frame ``(right, up, forward)`` [m], as the renderer
-    builds it (``computeViewMatrix`` towards the pitched heading, world z up)."""
-    from lab.tasks.visibility import camera_eye
-
-    h, pitch = pose.yaw + cam.phi, cam.pitch
-    fwd = np.array([math.cos(h) * math.cos(pitch), math.sin(h) * math.cos(pitch), math.sin(pitch)])
-    right = np.array([math.sin(h), -math.cos(h), 0.0])
-    up = np.cross(right, fwd)
-    return (np.atleast_2d(pts) - camera_eye(cam, pose)) @ np.stack([right, up, fwd]).T
-
-
-def in_frustum(
-    cam: Camera, pose: Pose, pts: np.ndarray, scale: float = 1.0, max_depth: float | None = None
-) -> np.ndarray:
-    """True for world points ``(N, 3)`` [m] the pinhole camera images: depth between the near plane and
-    ``max_depth`` (default the far plane) [m], inside the image shrunk about its centre by ``scale``.
-
-    Exact for the rendered image, unlike ``lab.tasks.visibility.in_fov``, whose azimuth / elevation box misses
-    the image corners of a pitched camera: a "no" answer must not overlook a piece showing in a corner.
-    """
-    c = _camera_coords(cam, pose, pts)
-    tx, ty = math.tan(cam.hfov / 2) * scale, math.tan(cam.vfov / 2) * scale
-    far = cam.far if max_depth is None else min(max_depth, cam.far)
-    z = c[:, 2]
-    return (z >= cam.near) & (z <= far) & (np.abs(c[:, 0]) <= z * tx) & (np.abs(c[:, 1]) <= z * ty)
-
-
-def _image_box_area(cam: Camera, pose: Pose, obj: SceneObject) -> float:
-    """Area [px] of the image rectangle around the object's projected bounding-box corners, clipped to the
-    image (the whole image when a corner lies behind the near plane: the object fills the view)."""
-    c = _camera_coords(cam, pose, _box_world(obj, _CORNERS))
-    if np.any(c[:, 2] <= cam.near):
-        return float(cam.width * cam.height_px)
-    u = (c[:, 0] / (c[:, 2] * math.tan(cam.hfov / 2)) + 1.0) / 2.0 * cam.width
-    v = (c[:, 1] / (c[:, 2] * math.tan(cam.vfov / 2)) + 1.0) / 2.0 * cam.height_px
-    w = np.clip(u.max(), 0, cam.width) - np.clip(u.min(), 0, cam.width)
-    h = np.clip(v.max(), 0, cam.height_px) - np.clip(v.min(), 0, cam.height_px)
-    return float(w * h)
-
-
-def look(scene, cam: Camera, pose: Pose, max_range: float) -> list[_Seen]:
-    """Every named object of ``scene`` as ``cam`` on a body at ``pose`` sees it.
-
-    Clear (askable): the box centre in the central ``CENTRE_FOV`` of the image, within ``max_range`` [m] with
-    a free line of sight, at least ``CLEAR_HITS`` probe rays landing on the object's own surface, and about
-    ``MIN_PIXELS`` of the image showing it (the share of probe rays that hit it times the area of its box's
-    image). Glimpsed: some probe point in the frustum (out to the far plane) with nothing in front of it.
-    """
-    from lab.tasks.visibility import camera_eye, line_of_sight
-
-    objects = [o for o in scene.objects if o.body_id >= 0]
-    eye = camera_eye(cam, pose)
-    out = []
-    for obj in objects:
-        pts = _probe_points(obj)
-        inside = in_frustum(cam, pose, pts)
-        if not inside.any():
-            out.append(_Seen(obj, False, False))
-            continue
-        sight, surface = _rays(scene.client, eye, pts[inside], obj, objects)
-        clear = (
-            bool(in_frustum(cam, pose, pts[:1], CENTRE_FOV)[0])
-            and float(np.linalg.norm(pts[0] - eye)) <= max_range
-            and bool(line_of_sight(scene.client, eye, pts[:1], obj.body_id)[0])
-            and int(surface.sum()) >= CLEAR_HITS
-            and surface.mean() * _image_box_area(cam, pose, obj) >= MIN_PIXELS
-        )
-        out.append(_Seen(obj, clear, bool(sight.any())))
-    return out
-
-
 # -- image QA -----------------------------------------------------------------------------------------------
 
 
@@ -292,7 +122,7 @@ def _group(category: str) -> set[str]:
     return {category, *CONFUSERS.get(category, ())}
 
 
-def _colour_question(view: list[_Seen], rng: np.random.Generator) -> tuple[str, str] | None:
+def _colour_question(view: list[Seen], rng: np.random.Generator) -> tuple[str, str] | None:
     """ "what colour is the chair ...?": a category with exactly one glimpsed member of its look-alike group,
     and that one clear."""
     options = []
@@ -308,7 +138,7 @@ def _colour_question(view: list[_Seen], rng: np.random.Generator) -> tuple[str, 
     return template.format(word), colour
 
 
-def _exists_question(view: list[_Seen], negatives: Sequence[str], rng: np.random.Generator) -> tuple[str, str] | None:
+def _exists_question(view: list[Seen], negatives: Sequence[str], rng: np.random.Generator) -> tuple[str, str] | None:
     """ "is there a sofa in front of you?": asked only when both a "yes" (a clear one) and a "no" (a category
     not even glimpsed, nor any look-alike) exist, then the answer is a fair coin, so yes and no balance."""
     glimpsed = {s.obj.category for s in view if s.glimpsed}
@@ -325,7 +155,7 @@ def _exists_question(view: list[_Seen], negatives: Sequence[str], rng: np.random
     return template.format(article, word), answer
 
 
-def _count_question(view: list[_Seen], rng: np.random.Generator) -> tuple[str, str] | None:
+def _count_question(view: list[Seen], rng: np.random.Generator) -> tuple[str, str] | None:
     """ "how many red objects are in front of you?": a colour whose glimpsed objects are all clear (none cut
     off or half hidden, which would make the count ambiguous), one to ten of them."""
     options = []
@@ -372,7 +202,7 @@ def image_qa(
     if max_pairs <= 0 or not scene.objects or kind not in NEGATIVES:
         return []
     rng_max = max_range if max_range is not None else (MAX_RANGE_INDOOR if kind == "indoor" else MAX_RANGE_OUTDOOR)
-    builders: dict[str, Callable[[list[_Seen]], tuple[str, str] | None]] = {
+    builders: dict[str, Callable[[list[Seen]], tuple[str, str] | None]] = {
         "colour": lambda v: _colour_question(v, rng),
         "exists": lambda v: _exists_question(v, NEGATIVES[kind], rng),
         "count": lambda v: _count_question(v, rng),

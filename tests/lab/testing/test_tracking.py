@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 
 from controllers.unicycle import UnicycleController
-from lab.testing import assert_tracks, circle, figure_eight, line, make_robot, step, track, turn
 from lab.protocols import Controller
+from lab.testing import assert_tracks, circle, figure_eight, line, make_robot, step, track, turn
 from lab.types import Pose, TwistCommand
 
 
