@@ -2,7 +2,7 @@
 
 ``template`` (:class:`QuadrupedRobot`) is a reduced-order Drake LeafSystem of the locomotion controller's
 twist response; ``multibody`` (:class:`robots.quadruped.multibody.MultibodyQuadruped`) is the A1 on Drake's
-MultibodyPlant walked by the trot controller of ``controllers.legged.locomotion``. Both take the same
+MultibodyPlant walked by the trot controller of ``robots.quadruped.locomotion``. Both take the same
 ``TwistCommand`` interface and mirror the A1 into the scene's PyBullet world.
 """
 

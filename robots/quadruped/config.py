@@ -41,7 +41,7 @@ class QuadrupedRobotConfig(Section):
     ``template`` is a reduced-order Drake LeafSystem (planar body with first-order velocity response,
     acceleration limits and gait-induced oscillation) whose defaults are fitted to step responses of
     ``multibody``: the Unitree A1 on Drake's MultibodyPlant walked by the trot controller of
-    ``controllers.legged.locomotion`` (settings in the ``multibody`` subsection).
+    ``robots.quadruped.locomotion`` (settings in the ``multibody`` subsection).
     """
 
     type: Literal["quadruped"] = "quadruped"

@@ -1,7 +1,7 @@
 """The quadruped at fidelity ``multibody``: the Unitree A1 on Drake's MultibodyPlant, walked by a trot.
 
 Physics is ``robots.quadruped.a1_plant`` (discrete SAP, point contact on the toes, implicit in-plant joint
-PD); the A1's onboard controller is ``controllers.legged.locomotion.TrotController`` at ``control_hz``,
+PD); the A1's onboard controller is ``robots.quadruped.locomotion.TrotController`` at ``control_hz``,
 run inside ``advance``. The body takes the same ``TwistCommand`` interface as the template and mirrors the
 A1 into the scene's PyBullet world after every ``advance``.
 """
@@ -14,12 +14,12 @@ from typing import Any
 
 import numpy as np
 
-from controllers.legged.leg_kinematics import standing_joint_angles
-from controllers.legged.locomotion import TrotController
 from lab.protocols import Embodiment
 from lab.types import Command, Family, Limits, Outcome, Pose, RobotState, TwistCommand, wrap_angle
 from robots.quadruped.a1_plant import A1Plant, build_a1
 from robots.quadruped.config import QuadrupedRobotConfig
+from robots.quadruped.leg_kinematics import standing_joint_angles
+from robots.quadruped.locomotion import TrotController
 from robots.quadruped.mirror import A1Mirror
 from robots.quadruped.robot import RADIUS, checked_twist, declared_limits, default_rig
 from robots.rigs import rig_from_config

@@ -9,12 +9,12 @@ import pybullet as p
 import pytest
 
 from controllers.legged import TwistTracker
-from controllers.legged.leg_kinematics import standing_joint_angles
 from lab.bench.track_quadruped import random_plans
 from lab.protocols import Embodiment
 from lab.testing import line, make_robot, track, turn
 from lab.timing import parameterize
 from lab.types import Family, Outcome, Pose, RobotState, TwistCommand
+from robots.quadruped.leg_kinematics import standing_joint_angles
 from robots.quadruped.multibody import MultibodyQuadruped
 
 DT = 0.02  # [s] 50 Hz commands, as the twist tracker sends them

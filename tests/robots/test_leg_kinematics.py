@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from controllers.legged.leg_kinematics import (
+from robots.quadruped.leg_kinematics import (
     ABDUCTION,
     CALF,
     HIP_POSITIONS,

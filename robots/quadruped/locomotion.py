@@ -44,8 +44,8 @@ import math
 
 import numpy as np
 
-from controllers.legged.leg_kinematics import foot_jacobians, leg_ik, nominal_feet
 from robots.quadruped.config import QuadrupedRobotConfig
+from robots.quadruped.leg_kinematics import foot_jacobians, leg_ik, nominal_feet
 
 G = 9.81  # [m/s^2]
 A1_MASS = 12.458  # [kg] the URDF's total: the controller's model, unchanged by a plant's ``mass_scale``

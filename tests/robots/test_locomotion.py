@@ -5,8 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from controllers.legged.leg_kinematics import foot_jacobians, foot_positions, nominal_feet, standing_joint_angles
-from controllers.legged.locomotion import (
+from robots.quadruped.config import QuadrupedRobotConfig
+from robots.quadruped.leg_kinematics import foot_jacobians, foot_positions, nominal_feet, standing_joint_angles
+from robots.quadruped.locomotion import (
     A1_MASS,
     MAX_STEP,
     REACH,
@@ -19,7 +20,6 @@ from controllers.legged.locomotion import (
     tilt_of,
     tilt_powers,
 )
-from robots.quadruped.config import QuadrupedRobotConfig
 
 CFG = QuadrupedRobotConfig(fidelity="multibody")
 DT = 0.002  # [s] 500 Hz, the default controller tick
