@@ -5,7 +5,7 @@ BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 EXP     ?= experiments/quickstart.yaml
 
-.PHONY: setup demo test test-all bench lint format clean
+.PHONY: setup demo test test-fast test-all bench lint format clean
 
 setup: $(STAMP)
 
@@ -27,6 +27,9 @@ demo: setup
 
 test: setup
 	$(BIN)/pytest -q -n 2 --dist loadfile
+
+test-fast: setup
+	$(BIN)/pytest -q -n 2 --dist loadfile -m 'not slow and not episodes'
 
 test-all: setup
 	$(BIN)/pytest -q -n 2 --dist loadfile -m ''

@@ -79,6 +79,21 @@ class Scene(Protocol):
         ...
 
 
+class RoadDriver(Protocol):
+    """What drives a driving scene's ego vehicle (the car body): the scene's ``attach_driver(driver)`` hands it
+    the ego, and from then on the driver steps the world (``scene.drive``) at the scene's control rate."""
+
+    judges_road: bool  # leaving the lanes is the body's failure
+
+    def step(self, acceleration: float, steering: float, dt: float) -> None:
+        """One control step with these commands [m/s^2, rad] over ``dt`` [s]."""
+        ...
+
+    def sync(self) -> None:
+        """Bring the ego's mirror up to date after a step."""
+        ...
+
+
 @runtime_checkable
 class Embodiment(Protocol):
     """A body: its dynamics backend, its limits, and its cameras."""

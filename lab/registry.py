@@ -14,6 +14,7 @@ chosen). A config class's ``type`` literal must equal its key. Imports nothing o
 from __future__ import annotations
 
 import importlib
+import typing
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Generic, TypeVar
@@ -55,11 +56,13 @@ class Registry(Generic[T]):
     Args:
         kind: what the registry holds, for messages ("robot").
         default: the key a config section without ``type`` means.
+        tag: the config field naming the key (``type``; a study file's ``study``).
     """
 
-    def __init__(self, kind: str, default: str | None = None) -> None:
+    def __init__(self, kind: str, default: str | None = None, tag: str = "type") -> None:
         self.kind = kind
         self.default = default
+        self.tag = tag
         self._entries: dict[str, _Entry] = {}
         self._loaded: dict[str, T] = {}
         self._configs: dict[str, type] = {}
@@ -82,14 +85,13 @@ class Registry(Generic[T]):
         return self._loaded[key]
 
     def config(self, key: str) -> type:
-        """The config class registered under ``key``; its ``type`` field must default to ``key``."""
+        """The config class registered under ``key``; its tag field must be ``Literal[key]``."""
         if key not in self._configs:
             cls = _load(self._entry(key).config)
-            declared = getattr(cls, "model_fields", {}).get("type")
-            if declared is None or declared.default != key:
-                raise RegistrationError(
-                    f"{self.kind} '{key}': config {getattr(cls, '__name__', cls)} must declare type: Literal['{key}']"
-                )
+            declared = getattr(cls, "model_fields", {}).get(self.tag)
+            if declared is None or typing.get_args(declared.annotation) != (key,):
+                name = getattr(cls, "__name__", cls)
+                raise RegistrationError(f"{self.kind} '{key}': config {name} must declare {self.tag}: Literal['{key}']")
             self._configs[key] = cls
         return self._configs[key]
 

@@ -17,51 +17,36 @@ from lab import policies, tasks
 from lab.config.schema import ExperimentConfig
 from lab.protocols import Controller, Embodiment, Policy, Scene
 from lab.tasks.base import BodySpec
-from lab.tasks.config import (
-    DrivingTaskConfig,
-    ObjectGoalTaskConfig,
-    ObjectSearchTaskConfig,
-    PointGoalTaskConfig,
-    TrackingTaskConfig,
-    UavVlnTaskConfig,
-    VLNTaskConfig,
-)
-from lab.types import Command, Family, Frame, Observation, Pose, RobotState, Waypoints
-from scenes.driving.config import DrivingSceneConfig
+from lab.tasks.config import PointGoalTaskConfig
+from lab.types import Command, Family, Frame, Observation, Outcome, Pose, RobotState, Waypoints
 from scenes.empty.config import EmptySceneConfig
 from scenes.indoor.config import IndoorSceneConfig
-from scenes.outdoor.config import OutdoorSceneConfig
 
-SCENE_CONFIGS = {
-    "indoor": IndoorSceneConfig(rooms=3),
-    "empty": EmptySceneConfig(size=10.0),
-    "outdoor": OutdoorSceneConfig(size=60.0, blocks=2, trees=5, landmarks=1),
-    "driving": DrivingSceneConfig(scenario="merge"),
-}
-TASK_CONFIGS = {
-    "point_goal": PointGoalTaskConfig(),
-    "object_goal": ObjectGoalTaskConfig(),
-    "driving": DrivingTaskConfig(),
-    "vln": VLNTaskConfig(),
-    "object_search": ObjectSearchTaskConfig(),
-    "tracking": TrackingTaskConfig(),
-    "uav_vln": UavVlnTaskConfig(),
+# Smaller worlds than the defaults where building one is slow; every other scene runs its defaults.
+SMALL = {
+    "indoor": {"rooms": 3},
+    "empty": {"size": 10.0},
+    "outdoor": {"size": 60.0, "blocks": 2, "trees": 5, "landmarks": 1, "ceiling": 60.0},
 }
 
 
-def _section(union_field: str, key: str):
-    """The default config section of component ``key`` of an ExperimentConfig field."""
-    return ExperimentConfig.model_validate({union_field: {"type": key}}).model_dump()[union_field]
+def _scene_config(key: str):
+    return scenes.SCENES.config(key)(**SMALL.get(key, {}))
 
 
-def test_every_scene_key_has_a_conformance_config():
-    assert set(scenes.SCENES.keys()) == set(SCENE_CONFIGS)
-    assert set(tasks.TASKS.keys()) == set(TASK_CONFIGS)
+def test_every_config_declares_what_it_runs_with():
+    """Controllers name the bodies they drive, tasks the scenes and bodies they run with: all registered."""
+    for key in controllers.CONTROLLERS.keys():  # noqa: SIM118 (a Registry)
+        assert set(controllers.CONTROLLERS.config(key).bodies) <= set(robots.ROBOTS.keys()), key
+    for key in tasks.TASKS.keys():  # noqa: SIM118
+        cfg = tasks.TASKS.config(key)
+        assert cfg.scenes and set(cfg.scenes) <= set(scenes.SCENES.keys()), key
+        assert cfg.bodies and set(cfg.bodies) <= set(robots.ROBOTS.keys()), key
 
 
 @pytest.mark.parametrize("key", scenes.SCENES.keys())
 def test_scene_conforms(key):
-    scene = scenes.make(SCENE_CONFIGS[key], 0)
+    scene = scenes.make(_scene_config(key), 0)
     try:
         assert isinstance(scene, Scene)
         grid = scene.occupancy
@@ -77,6 +62,7 @@ def test_scene_conforms(key):
         scene.close()
 
 
+@pytest.mark.episodes
 @pytest.mark.parametrize("key", robots.ROBOTS.keys())
 def test_robot_conforms(key):
     scene = scenes.make(EmptySceneConfig(size=10.0), 0)
@@ -147,3 +133,81 @@ def test_policy_conforms(key, tmp_path):
         assert wp.origin == task.start and wp.valid == (True, True, False, True)
     finally:
         scene.close()
+
+
+def _drive(robot, controller, seconds: float, heading: float) -> np.ndarray:
+    """Track a straight line along ``heading`` for ``seconds``; the body's xy displacement [m]."""
+    from lab.testing import line
+
+    s0 = robot.state()
+    controller.bind(robot)
+    ref = line(1.0, 0.3, start=s0.pose)
+    controller.set_reference(ref)
+    for _ in range(round(seconds * controller.rate_hz)):
+        state = robot.state()
+        cmd = controller.command(state, ref.sample(state.t))
+        assert isinstance(cmd, Command)
+        robot.apply(cmd)
+        robot.advance(1.0 / controller.rate_hz)
+    return robot.state().pose.as_array()[:2] - s0.pose.as_array()[:2]
+
+
+@pytest.mark.episodes
+@pytest.mark.parametrize("key", controllers.CONTROLLERS.keys())
+def test_controller_conforms(key):
+    """Every controller (``tvlqr`` and ``pure_pursuit`` too) drives the first body it declares along a line."""
+    cfg = controllers.default_config(key)
+    scene = scenes.make(EmptySceneConfig(size=10.0), 0)
+    try:
+        robot = robots.make(ExperimentConfig.model_validate({"robot": {"type": cfg.bodies[0]}}).robot, scene)
+        z0 = 1.0 if robot.family is Family.UAV else 0.0
+        robot.reset(Pose(1.0, -1.0, z0, 0.3))
+        controller = controllers.make(cfg)
+        assert isinstance(controller, Controller) and controller.rate_hz > 0
+        controller.reset()
+        moved = _drive(robot, controller, 1.0, 0.3)
+        assert moved @ np.array([math.cos(0.3), math.sin(0.3)]) > 0.02  # it moved along the reference
+        assert robot.failure() is None
+    finally:
+        scene.close()
+
+
+@pytest.mark.episodes
+@pytest.mark.parametrize("key", tasks.TASKS.keys())
+def test_task_conforms(key):
+    """Every task, in the first scene and with the first body it declares, runs one short expert episode to a
+    recorded outcome, with its protocol's answers in range."""
+    from lab.runner.episode import run_episode
+
+    cfg = tasks.TASKS.config(key)
+    scene_section = {"type": cfg.scenes[0], **SMALL.get(cfg.scenes[0], {})}
+    exp = ExperimentConfig.model_validate(
+        {
+            "scene": scene_section,
+            "robot": {"type": cfg.bodies[0]},
+            "task": {"type": key},
+            "runner": {"max_time_s": 4.0},
+            "output": {"plot": False},
+        }
+    )
+    rec = run_episode(exp, 0)
+    assert rec.outcome is not Outcome.SETUP_FAILED, rec.reason
+    assert rec.instruction and np.isfinite(rec.metrics["path_length"]) and rec.metrics["sim_time"] > 0
+    assert 0.0 <= rec.metrics["spl"] <= 1.0 and rec.metrics["plans"] >= 1
+
+
+def test_every_study_has_a_shipped_file_that_validates():
+    from pathlib import Path
+
+    import yaml
+
+    from lab.studies import STUDIES
+    from lab.studies.common import load_study
+
+    files = sorted((Path(__file__).resolve().parents[1] / "experiments" / "studies").glob("*.yaml"))
+    kinds = {yaml.safe_load(f.read_text())["study"]: f for f in files}
+    for key in STUDIES.keys():  # noqa: SIM118
+        assert key in kinds, f"no experiments/studies file for study {key!r}"
+        assert callable(STUDIES.get(key))
+        study = load_study(kinds[key], quick=True)
+        assert study["study"] == key

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 from pydantic import Field
 
@@ -14,6 +14,8 @@ class LQRCarControllerConfig(Section):
     """nuPlan's LQR tracker on the kinematic bicycle (``controllers.car``): a one-step LQR on the speed and one
     on (lateral error, heading error, steering angle) with steering rate as input, each over ``horizon`` steps
     of ``dt``. Defaults are nuPlan's / NAVSIM's."""
+
+    bodies: ClassVar[tuple[str, ...]] = ("car",)  # robot types it drives
 
     type: Literal["lqr"] = "lqr"
     rate_hz: float = Field(10.0, gt=0, le=1000)
@@ -31,6 +33,8 @@ class LQRCarControllerConfig(Section):
 
 class PurePursuitControllerConfig(Section):
     """Pure pursuit on the rear axle with a speed P loop and acceleration feed-forward (``controllers.car``)."""
+
+    bodies: ClassVar[tuple[str, ...]] = ("car",)
 
     type: Literal["pure_pursuit"] = "pure_pursuit"
     rate_hz: float = Field(10.0, gt=0, le=1000)

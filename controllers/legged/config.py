@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 from pydantic import Field
 
@@ -12,6 +12,8 @@ from lab.config.strict import Section
 
 class TwistTrackerConfig(Section):
     """Body-level tracking of a timed reference with twist commands, for legged bodies (``controllers.legged``)."""
+
+    bodies: ClassVar[tuple[str, ...]] = ("quadruped",)  # robot types it drives
 
     type: Literal["twist_tracker"] = "twist_tracker"
     rate_hz: float = Field(50.0, gt=0, le=1000)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 from pydantic import Field
 
@@ -12,6 +12,8 @@ from lab.config.strict import Section
 
 class SE3ControllerConfig(Section):
     """Lee-style geometric tracking on SE(3) for multirotors (``controllers.quadrotor``)."""
+
+    bodies: ClassVar[tuple[str, ...]] = ("uav",)  # robot types it drives
 
     type: Literal["se3"] = "se3"
     rate_hz: float = Field(100.0, gt=0, le=2000)
@@ -29,6 +31,8 @@ class SE3ControllerConfig(Section):
 
 class TVLQRControllerConfig(Section):
     """Drake's finite-horizon (time-varying) LQR around the timed reference (``controllers.quadrotor``)."""
+
+    bodies: ClassVar[tuple[str, ...]] = ("uav",)
 
     type: Literal["tvlqr"] = "tvlqr"
     rate_hz: float = Field(100.0, gt=0, le=2000)

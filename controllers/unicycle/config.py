@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 from pydantic import Field
 
@@ -12,6 +12,8 @@ from lab.config.strict import Section
 
 class UnicycleControllerConfig(Section):
     """Kanayama-style tracking for differential-drive bodies (``controllers.unicycle``)."""
+
+    bodies: ClassVar[tuple[str, ...]] = ("wheeled",)  # robot types it drives
 
     type: Literal["unicycle"] = "unicycle"
     rate_hz: float = Field(50.0, gt=0, le=1000)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
 
 from lab.config import ConfigError
@@ -32,8 +31,7 @@ def run(args: argparse.Namespace) -> int:
     except ConfigError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    module, func = STUDIES[study["study"]].split(":")
-    runner = getattr(importlib.import_module(module), func)
+    runner = STUDIES.get(study["study"])
     executor = "serial" if args.serial else ("ray" if args.ray or args.address else "pool")
     run_dir = runner(study, args.out, executor=executor, workers=args.workers, address=args.address, quiet=args.quiet)
     print(f"study: {run_dir / 'study_report.html'}\n       {run_dir / 'study_report.md'}")

@@ -200,11 +200,11 @@ def _parse_model(check: _Check) -> BaseModel:
 
     tree = check.tree
     kind = tree.get("study")
-    if not isinstance(kind, str) or kind not in STUDIES or kind not in MODELS:
+    if not isinstance(kind, str) or kind not in STUDIES:
         got = "nothing" if kind is None else short(kind)
-        raise check.fail(f"study: expected one of {', '.join(MODELS)}, got {got}")
+        raise check.fail(f"study: expected one of {', '.join(STUDIES.keys())}, got {got}")
     try:
-        return MODELS[kind].model_validate(tree)
+        return STUDIES.config(kind).model_validate(tree)
     except ValidationError as exc:
         raise check.fail(_model_error(exc, tree)) from None
 

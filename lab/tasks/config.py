@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, ClassVar, Literal
 
 from pydantic import Field, model_validator
 
@@ -12,6 +12,10 @@ from lab.config.strict import Section
 
 class PointGoalTaskConfig(Section):
     """Reach a point (``lab.tasks.point_goal``)."""
+
+    # the scene and robot types it runs with (the first of each: its conformance test's)
+    scenes: ClassVar[tuple[str, ...]] = ("indoor", "empty", "outdoor")
+    bodies: ClassVar[tuple[str, ...]] = ("wheeled", "quadruped", "uav")
 
     type: Literal["point_goal"] = "point_goal"
     success_radius: bounded(0.0, 50.0, open_lo=True) = Field(1.0, description="distance to the goal point [m]")
@@ -35,6 +39,9 @@ class PointGoalTaskConfig(Section):
 
 class ObjectGoalTaskConfig(Section):
     """Go to a named object, e.g. "go to the red chair" (``lab.tasks.object_goal``)."""
+
+    scenes: ClassVar[tuple[str, ...]] = ("indoor",)
+    bodies: ClassVar[tuple[str, ...]] = ("wheeled", "quadruped")
 
     type: Literal["object_goal"] = "object_goal"
     target: str | None = Field(None, description='e.g. "red chair" or "chair"; null: a random object')
@@ -62,6 +69,9 @@ class DrivingTaskConfig(Section):
     collision rates of the plans against the expert, and a PDM-style closed-loop score (``lab.metrics.driving``).
     """
 
+    scenes: ClassVar[tuple[str, ...]] = ("driving",)
+    bodies: ClassVar[tuple[str, ...]] = ("car",)
+
     type: Literal["driving"] = "driving"
     progress_window: PositiveFloat = Field(4.0, le=4.0, description="window of the ego-progress ratio [s]")
     comfort_warmup: NonNegFloat = Field(
@@ -71,6 +81,9 @@ class DrivingTaskConfig(Section):
 
 class VLNTaskConfig(Section):
     """Follow a route instruction through the apartment, R2R / VLN-CE style (``lab.tasks.vln``)."""
+
+    scenes: ClassVar[tuple[str, ...]] = ("indoor",)
+    bodies: ClassVar[tuple[str, ...]] = ("wheeled", "quadruped")
 
     type: Literal["vln"] = "vln"
     success_radius: bounded(0.0, 20.0, open_lo=True) = Field(
@@ -96,6 +109,9 @@ class VLNTaskConfig(Section):
 class ObjectSearchTaskConfig(Section):
     """Find an object named in open vocabulary, out of sight at the start (``lab.tasks.object_search``)."""
 
+    scenes: ClassVar[tuple[str, ...]] = ("indoor",)
+    bodies: ClassVar[tuple[str, ...]] = ("wheeled", "quadruped")
+
     type: Literal["object_search"] = "object_search"
     target: str | None = Field(None, description='e.g. "blue couch", "large bookcase"; null: a random object')
     success_radius: bounded(0.0, 10.0, open_lo=True) = Field(1.0, description="distance to the object's footprint [m]")
@@ -108,6 +124,9 @@ class ObjectSearchTaskConfig(Section):
 
 class TrackingTaskConfig(Section):
     """Follow a walking person, among look-alike distractors (``lab.tasks.tracking``)."""
+
+    scenes: ClassVar[tuple[str, ...]] = ("indoor",)
+    bodies: ClassVar[tuple[str, ...]] = ("wheeled", "quadruped")
 
     type: Literal["tracking"] = "tracking"
     shirt: str | None = Field(None, description='the target\'s shirt colour, e.g. "blue"; null: random')
@@ -137,6 +156,9 @@ class TrackingTaskConfig(Section):
 
 class UavVlnTaskConfig(Section):
     """Fly to a landmark of the city named in an instruction and land on it (``lab.tasks.uav_vln``)."""
+
+    scenes: ClassVar[tuple[str, ...]] = ("outdoor",)
+    bodies: ClassVar[tuple[str, ...]] = ("uav",)
 
     type: Literal["uav_vln"] = "uav_vln"
     target: str | None = Field(None, description='e.g. "red tower"; null: a random landmark')

@@ -12,12 +12,13 @@ import math
 import numpy as np
 import pybullet as p
 
+from lab.protocols import RoadDriver
 from robots.car.model import CarGeometry
 
 BODY_RGBA = (50 / 255, 200 / 255, 0.0, 1.0)  # highway-env's ego green
 
 
-class SceneWorld:
+class SceneWorld(RoadDriver):
     """The ego vehicle of a driving scene, stepped through the scene at its control rate.
 
     The scene's ``ContinuousAction`` ranges are set to the car's command limits, so a command is normalised
@@ -37,7 +38,7 @@ class SceneWorld:
         action_type = scene.env.action_type
         action_type.acceleration_range = (-geometry.acceleration_max, geometry.acceleration_max)
         action_type.steering_range = (-geometry.steering_max, geometry.steering_max)
-        scene.driver = self
+        scene.attach_driver(self)
 
     def step(self, acceleration: float, steering: float, dt: float) -> None:
         """One control step (``dt`` is always ``control_dt`` here)."""
@@ -47,7 +48,7 @@ class SceneWorld:
         """The scene keeps its mirror (the ego's box included) up to date in ``step_world``."""
 
 
-class StandaloneWorld:
+class StandaloneWorld(RoadDriver):
     """A private highway-env road for a car in a scene without one (controller tests on an empty floor).
 
     One straight lane along +x through the origin, no traffic; the lanes are not judged (the whole floor may be

@@ -11,6 +11,8 @@ is no obstacle to its own queries.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from lab.types import OccupancyGrid, SceneObject
@@ -115,6 +117,11 @@ class DrivingScene(PyBulletScene):
         self.steps += 1
         self.time = self.steps / self.control_hz
         self._record()
+
+    def attach_driver(self, driver: Any) -> None:
+        """Hand the ego to ``driver`` (:class:`lab.protocols.RoadDriver`: the car body), which then steps the
+        world itself through :meth:`drive`; :meth:`step_world` only syncs the mirror."""
+        self.driver = driver
 
     def step_world(self, t: float) -> None:
         """Bring the world to time ``t`` [s] and the mirror up to date. With no driver attached, traffic (and

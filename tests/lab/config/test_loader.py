@@ -12,6 +12,8 @@ import yaml
 from lab.cli import main
 from lab.config import ConfigError, config_hash, dump_resolved, load_experiment
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 ROOT = Path(__file__).resolve().parents[3]
 
 # (file content, text the one-line error must contain)

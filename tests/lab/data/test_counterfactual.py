@@ -20,6 +20,8 @@ from lab.training.samples import held_out
 from lab.types import Family, Observation, Pose
 from scenes.indoor.config import IndoorSceneConfig
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 
 @pytest.fixture(scope="module")
 def studio():

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 import torch
 from transformers import Dinov2Model, SiglipVisionModel
 
@@ -11,6 +12,8 @@ from lab.navfom.config import NavFoMConfig
 from lab.navfom.shipped import TOWERS, resolve_tower
 from lab.runner.episode import run_episode
 from lab.types import Outcome
+
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
 
 MAX_BYTES = 40 * 2**20  # both towers together, as shipped
 

@@ -27,6 +27,8 @@ from tests.lab.serve.helpers import (
     start_server,
 )
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 EPISODE = {
     "name": "remote",
     "seed": 3,

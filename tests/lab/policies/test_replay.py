@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from lab.config import validate
 from lab.policies import make
@@ -11,6 +12,8 @@ from lab.results.artifacts import save_trajectories
 from lab.runner.episode import run_episode
 from lab.types import ALPHA_TASK, Family, Observation, Pose, Rig
 from tests.lab.runner.conftest import EASY
+
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
 
 
 def test_replay_reproduces_the_recorded_plans_and_episode_exactly(tmp_path):

@@ -18,6 +18,8 @@ from lab.sweep.execute import run_sweep
 from tests.lab.runner.conftest import make_cfg
 from tests.lab.sweep.conftest import fast_raw, serial_sweep  # noqa: F401  (module fixture)
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 
 def test_sweep_report_html_and_markdown(serial_sweep, tmp_path):  # noqa: F811
     html_path, md_path = write_report(serial_sweep.run_dir, tmp_path, extra=[Text("study notes")])

@@ -22,6 +22,8 @@ from lab.results.store import ResultsStore
 from lab.runner.experiment import run_experiment
 from tests.lab.sweep.conftest import fast_raw
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 GARBAGE = bytes(range(256)) * 16  # 4 KiB that are not an SQLite file (nor an npz)
 
 

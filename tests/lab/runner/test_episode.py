@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from lab.runner.episode import run_episode
 from lab.types import Outcome
 from tests.lab.runner.conftest import make_cfg
+
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
 
 
 def test_easy_point_goal_episode_succeeds(easy_cfg):

@@ -16,6 +16,8 @@ from lab.runner.execution import AsyncPlanner, SyncPlanner, make_planner, resolv
 from lab.types import Family, Observation, Outcome, Pose, Rig, Waypoints
 from tests.lab.runner.conftest import EASY
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 DT = 0.02  # [s] the wheeled robot's unicycle controller runs at 50 Hz
 
 

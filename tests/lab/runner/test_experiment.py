@@ -4,9 +4,13 @@ from __future__ import annotations
 
 import sqlite3
 
+import pytest
+
 from lab.cli import main
 from lab.runner.experiment import run_experiment
 from tests.lab.runner.conftest import make_cfg
+
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
 
 
 def test_run_writes_rows_and_artifacts_and_resumes(tmp_path):

@@ -4,10 +4,14 @@ from __future__ import annotations
 
 import math
 
+import pytest
+
 from lab.config import validate
 from lab.runner.episode import run_episode
 from lab.types import Outcome
 from robots.uav.config import WindConfig
+
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
 
 UAV = {
     "seed": 1,

@@ -16,6 +16,8 @@ from lab.runner.perturb import ActuatorFilter, OdometryDrift, Perturbations
 from lab.types import Pose, RobotState, RotorCommand, TwistCommand
 from tests.lab.runner.conftest import EASY, make_cfg
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 
 def test_default_section_is_bit_for_bit_the_unperturbed_run():
     plain = run_episode(validate(EASY), 0)

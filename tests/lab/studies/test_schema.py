@@ -12,6 +12,8 @@ import yaml
 from lab.config import ConfigError
 from lab.studies.schema import validate_study
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 STUDIES = Path(__file__).resolve().parents[3] / "experiments" / "studies"
 CE = STUDIES / "cross_embodiment.yaml"
 READY = STUDIES / "sim2real_readiness.yaml"
@@ -67,7 +69,8 @@ def test_every_study_kind_has_a_model():
     from lab.studies import STUDIES as RUNNERS
     from lab.studies.schema import MODELS, CrossEmbodimentStudy, StudyConfig
 
-    assert set(MODELS) == set(RUNNERS)
+    assert set(MODELS) == set(RUNNERS.keys())
+    assert all(RUNNERS.config(k) is MODELS[k] for k in MODELS)
     tree = _shipped(CE)
     assert isinstance(TypeAdapter(StudyConfig).validate_python(tree), CrossEmbodimentStudy)
 

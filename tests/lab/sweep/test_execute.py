@@ -5,6 +5,7 @@ from __future__ import annotations
 import sqlite3
 
 import numpy as np
+import pytest
 import yaml
 
 from lab.cli import main
@@ -12,6 +13,8 @@ from lab.sweep.execute import cell_dir, run_sweep
 from lab.sweep.expand import make_cells
 from lab.sweep.task import deterministic_metrics
 from tests.lab.sweep.conftest import fast_raw, serial_sweep  # noqa: F401  (module fixture)
+
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
 
 
 def _by_key(rows):

@@ -18,6 +18,8 @@ from lab.sweep.execute import run_sweep
 from tests.lab.sweep.conftest import fast_raw
 from tests.lab.sweep.test_execute import assert_same_metrics
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 RAY = Path(sys.executable).with_name("ray")
 
 

@@ -17,6 +17,8 @@ from lab.tasks.config import DrivingTaskConfig
 from lab.types import Family, Outcome
 from scenes.empty.config import EmptySceneConfig
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 MERGE = {
     "name": "merge",
     "seed": 1,

@@ -20,6 +20,8 @@ from lab.types import Outcome, Pose, RobotState
 from scenes.indoor.config import IndoorSceneConfig
 from scenes.indoor.query import parse
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 BODY = BodySpec(0.25, rig=DEFAULT_RIG)
 
 

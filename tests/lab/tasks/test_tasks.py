@@ -14,6 +14,8 @@ from lab.tasks.config import ObjectGoalTaskConfig, PointGoalTaskConfig
 from lab.types import Family
 from scenes.indoor.config import IndoorSceneConfig
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 RADIUS = BodySpec(0.25)  # a wheeled-robot-sized disc
 
 

@@ -21,6 +21,8 @@ from lab.types import Outcome, Pose, RobotState
 from scenes.indoor.config import IndoorSceneConfig
 from scenes.indoor.furniture import PALETTE
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 BODY = BodySpec(0.25, rig=DEFAULT_RIG)
 SCENE = IndoorSceneConfig(rooms=3, size=(12.0, 9.0), door_width=1.4, furniture_per_room=2)
 DT = 0.02  # [s] the runner's control step at 50 Hz

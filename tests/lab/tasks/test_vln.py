@@ -19,6 +19,8 @@ from lab.tasks.vocabulary import resolve
 from lab.types import Family, Outcome
 from scenes.indoor.config import IndoorSceneConfig
 
+pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
+
 BODY = BodySpec(0.25)
 SCENE = IndoorSceneConfig(rooms=5, size=(10.0, 8.0), furniture_per_room=3)
 
