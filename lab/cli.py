@@ -10,6 +10,7 @@ import sys
 from collections.abc import Sequence
 
 from lab.config import ConfigError, load_experiment, load_raw
+from lab.config import doc as config_doc
 from lab.config.loader import clip, clip_path
 from lab.data import cli as collect_cli
 from lab.pretrain import cli as pretrain_cli
@@ -46,6 +47,7 @@ def _parser() -> argparse.ArgumentParser:
     val.add_argument("--print", dest="show", action="store_true", help="print the resolved config")
     val.set_defaults(func=_validate)
 
+    config_doc.add_parser(sub)
     serve_cli.add_parser(sub)
     study_cli.add_parser(sub)
     collect_cli.add_parser(sub)

@@ -152,9 +152,11 @@ class OutputConfig(Section):
 class ExperimentConfig(Section):
     """One experiment: a scene, a body, its controller, a policy and a task, run for ``episodes``."""
 
-    name: str = Field("experiment", min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$")
+    name: str = Field(
+        "experiment", min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$", description="run directory prefix"
+    )
     seed: Seed = Field(0, description="base seed; episode i uses an independent seed derived from (seed, i)")
-    episodes: int = Field(1, ge=1, le=100000)
+    episodes: int = Field(1, ge=1, le=100000, description="episodes to run (more resumes a finished run)")
     scene: SceneConfig = Field(default_factory=scenes.SCENES.config(scenes.SCENES.default))
     robot: RobotConfig = Field(default_factory=robots.ROBOTS.config(robots.ROBOTS.default))
     controller: ControllerConfig | None = Field(None, description="null: the robot's default controller")
