@@ -5,7 +5,7 @@ BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 EXP     ?= experiments/quickstart.yaml
 
-.PHONY: setup demo test test-fast test-all bench lint format clean
+.PHONY: setup demo test test-fast test-all bench docs-figures lint format clean
 
 setup: $(STAMP)
 
@@ -33,6 +33,9 @@ test-fast: setup
 
 test-all: setup
 	$(BIN)/pytest -q -n 2 --dist loadfile -m ''
+
+docs-figures: setup
+	./scripts/docs_figures.sh
 
 bench: setup
 	$(BIN)/navlab bench timing

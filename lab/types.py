@@ -1,9 +1,7 @@
-"""Core data types shared by every part of the lab.
+"""Core data types shared by every part of the lab: frozen dataclasses, importing nothing of ours (numpy only).
 
-Frozen dataclasses only; this module imports nothing of ours and nothing heavy (numpy only).
-
-Conventions (see DESIGN.md): SI units, radians, seconds. World frame z up; body frame x forward, y left,
-z up; yaw counter-clockwise from +x. Pose-like vectors are ``(x, y, z, yaw)``.
+Conventions (docs/architecture.md, "Frames and units"): SI units, radians, seconds. World frame z up; body
+frame x forward, y left, z up; yaw counter-clockwise from +x. Pose-like vectors are ``(x, y, z, yaw)``.
 """
 
 from __future__ import annotations

@@ -48,11 +48,12 @@ class RunnerConfig(Section):
 class ExecutionConfig(Section):
     """How plans reach the body (``lab.runner.execution``).
 
-    ``sync``: the policy answers at once, in zero simulated time (the idealised loop). ``async`` (DESIGN.md): the
-    body keeps tracking its current reference while a plan is computed from an observation taken at ``t_obs``;
-    the plan takes over at the first control tick at or after ``t_obs + latency_s + jitter`` and is re-timed
-    from the state then. One request is in flight at a time; a planning tick that finds one still in flight is
-    skipped. ``auto``: async for a ``remote`` policy or any injected latency, jitter or loss, else sync.
+    ``sync``: the policy answers at once, in zero simulated time (the idealised loop). ``async``
+    (docs/architecture.md): the body keeps tracking its current reference while a plan is computed from an
+    observation taken at ``t_obs``; the plan takes over at the first control tick at or after
+    ``t_obs + latency_s + jitter`` and is re-timed from the state then. One request is in flight at a time; a
+    planning tick that finds one still in flight is skipped. ``auto``: async for a ``remote`` policy or any
+    injected latency, jitter or loss, else sync.
     """
 
     mode: Literal["auto", "sync", "async"] = "auto"

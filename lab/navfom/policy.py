@@ -131,7 +131,7 @@ class NavFoMPolicy(Policy):
         """STOP: every waypoint within ``stop_distance`` [m] of the body and turned less than ``stop_yaw_deg``
         (the expert's stop plan is all zeros, so a trained model regresses to a near-zero plan where the expert
         stopped; a turn on the spot has near-zero positions too, hence the yaw test; the paper leaves the rule
-        open, see README)."""
+        open, see docs/navfom.md)."""
         if self.cfg.stop_distance <= 0:
             return False
         pos = np.asarray(valid[:3])

@@ -22,7 +22,7 @@ the simulator knows. Three stages, each resumable:
    ``OUT/corpus/corpus.json`` lists ``categories``, ``colours``, the image size and the shard counts.
 2. **Training** (``lab.pretrain.train``): the SigLIP-shaped tower with SigLIP's sigmoid image-text loss
    against a small transformers ``SiglipTextModel`` on the captions; the DINOv2-shaped tower with the objectives
-   chosen by measurement (README).
+   chosen by measurement (docs/navfom.md).
 3. **Towers**: ``save_pretrained`` directories ``OUT/towers/dinov2``, ``OUT/towers/siglip`` (and the text tower
    ``OUT/towers/siglip_text`` with its word vocabulary, used by the retrieval probe), loaded by NavFoM through
    ``dinov2_path`` / ``siglip_path`` exactly as real weights are.

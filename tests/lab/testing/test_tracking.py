@@ -1,7 +1,7 @@
 """Closed-loop tracking on the real wheeled base through lab.testing, with bounds from measurements.
 
 Bounds are about 1.5x what was measured with the schema's default gains (k_x 3, k_y 12, k_theta 4) at
-50 Hz on 240 Hz physics; the measured values are in the comments. The last test is the README example of
+50 Hz on 240 Hz physics; the measured values are in the comments. The last test is the docs/testing.md example of
 how a user tests their own controller.
 """
 
@@ -83,7 +83,7 @@ def test_an_infeasible_reference_fails_with_the_numbers(robot):
         assert_tracks(report, rmse_pos=0.05)
 
 
-# --- README example: how a user tests their own controller -------------------------------------------------
+# --- docs/testing.md example: how a user tests their own controller ------------------------------------------
 
 
 class PointFollower(Controller):

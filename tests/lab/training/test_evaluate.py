@@ -90,7 +90,7 @@ def test_held_out_check_counts_overlap_and_names_absent_datasets(setup):
     assert "(1 collection files checked)" in held_out_check(only_files, tmp, {5}, collected)
 
 
-@pytest.mark.parametrize("name", ["evaluate.yaml", "validate.yaml"])
+@pytest.mark.parametrize("name", ["evaluate.yaml", "validate.yaml", "evaluate_towers.yaml"])
 def test_shipped_evaluations_are_held_out_from_every_collection_file(name):
     from lab.runner.episode import episode_seed
     from lab.training.evaluate import load_eval_config
