@@ -27,7 +27,7 @@ from lab.policies.base import PolicyError, PolicyUnreachableError
 from lab.runner.end_rules import StepView, diverged, end_rules, first_verdict
 from lab.runner.execution import SETTLE_S, Arrival, make_planner, stop_here
 from lab.runner.measures import EpisodeView, episode_metrics
-from lab.runner.perturb import Perturbations
+from lab.runner.perturb import Perturbations, PerturbedBody, PerturbedCameras
 from lab.runner.steplog import StepLog
 from lab.tasks.base import BodySpec, TaskSetupError
 from lab.timing import parameterize
@@ -132,8 +132,10 @@ class _Loop:
         # What the body's sensors and actuators get wrong (lab.runner.perturb): `seen` is the state the policy,
         # the timing and the controller get; `state`, the true one, judges the task. Identical without them.
         self.perturb = Perturbations(cfg.perturb, seed, self.dt)
+        self.body = PerturbedBody(robot, self.perturb)
+        self.cameras = PerturbedCameras(scene, self.perturb)
         self.state: RobotState = robot.state()
-        self.seen = self.perturb.sense(self.state)
+        self.seen = self.body.sensed_state(self.state)
         self.log.record(self.state, self.state.pose.as_array(), False)
         task.update(self.state)
         self.reference: Any = None
@@ -160,7 +162,7 @@ class _Loop:
     def _observe(self, step: int) -> None:
         """Render the cameras (through the perturbations) and hand the observation to the planner."""
         t_render = time.perf_counter()
-        frames = self.perturb.render(self.scene, self.robot.rig, self.state.pose)
+        frames = self.cameras.render(self.robot.rig, self.state.pose)
         self.log.render_s += time.perf_counter() - t_render
         if self.record_video:
             self.rec.frames.append(np.concatenate([f.rgb for f in frames], axis=1))
@@ -213,15 +215,15 @@ class _Loop:
         """Command the body, step physics and the world, record, and ask the end rules."""
         if self.reference is None:  # async: before the first plan arrives the body holds its start at rest
             self._follow(stop_here(self.seen, self.robot, self.cfg.timing))
-        robot, reference = self.robot, self.reference
-        robot.apply(self.perturb.actuate(self.controller.command(self.seen, reference.sample(self.state.t))))
+        robot, reference = self.body, self.reference
+        robot.apply(self.controller.command(self.seen, reference.sample(self.state.t)))
         robot.advance(self.dt)
         self.scene.step_world(self.state.t + self.dt)
         state = robot.state()
         verdict = diverged(robot, state)
         if verdict is not None:
             return verdict
-        self.state, self.seen = state, self.perturb.sense(state)
+        self.state, self.seen = state, robot.sensed_state(state)
         self.task.update(state)
         touching = self.scene.in_collision(robot.body_id)
         ref_now = reference.sample(state.t)

@@ -1,6 +1,8 @@
 """Sim-to-real perturbations in the closed loop: what the body's sensors, actuators and model get wrong.
 
-The episode loop (``lab.runner.episode``) calls one :class:`Perturbations` per episode at four places:
+The episode loop (``lab.runner.episode``) sees the body through :class:`PerturbedBody` (Gymnasium's wrapper
+idea: the body with imperfect sensors and actuators) and the world's cameras through :class:`PerturbedCameras`;
+both draw on one :class:`Perturbations` per episode, at four places:
 
 - :meth:`Perturbations.render`: frames are rendered from a rig whose cameras are offset by the extrinsic error
   (``perturb.camera``), then Gaussian noise is added to the RGB (``image_noise_std``, intensity units) and the
@@ -37,6 +39,7 @@ from typing import Any
 import numpy as np
 
 from lab.config.schema import PerturbationConfig
+from lab.protocols import Embodiment
 from lab.types import Command, Frame, Pose, Rig, RobotState, wrap_angle
 
 _STREAM_IMAGE, _STREAM_DRIFT = 11, 12  # generator streams of the knobs that draw
@@ -227,3 +230,58 @@ class Perturbations:
             return {}
         err = np.asarray(self._drift_err) if self._drift_err else np.zeros(1)
         return {"odometry_error_final": float(err[-1]), "odometry_error_max": float(err.max())}
+
+
+class PerturbedBody(Embodiment):
+    """The body as the loop drives it: commands pass the actuator filter, :meth:`sensed_state` is what the policy,
+    the timing and the controller see (:meth:`state` stays the true one, which judges the task). Every other
+    attribute is the body's own.
+
+    Args:
+        body: the embodiment.
+        perturbations: the episode's perturbations.
+    """
+
+    def __init__(self, body: Embodiment, perturbations: Perturbations) -> None:
+        self.body, self.perturbations = body, perturbations
+
+    def apply(self, command: Command) -> None:
+        self.body.apply(self.perturbations.actuate(command))
+
+    def sensed_state(self, state: RobotState) -> RobotState:
+        """The sensed version of the true ``state`` just read (odometry drift; the state itself without)."""
+        return self.perturbations.sense(state)
+
+    def reset(self, pose: Pose) -> None:
+        self.body.reset(pose)
+
+    def advance(self, dt: float) -> None:
+        self.body.advance(dt)
+
+    def state(self) -> RobotState:
+        return self.body.state()
+
+    def failure(self) -> Any:
+        return self.body.failure()
+
+    def scale_mass(self, scale: float) -> None:
+        self.body.scale_mass(scale)
+
+    def __getattr__(self, name: str) -> Any:  # family, limits, rig, radius, body_id, ...: the body's
+        return getattr(self.__dict__["body"], name)
+
+
+class PerturbedCameras:
+    """The scene's cameras with extrinsic errors and image noise (:meth:`Perturbations.render`).
+
+    Args:
+        scene: the world.
+        perturbations: the episode's perturbations.
+    """
+
+    def __init__(self, scene: Any, perturbations: Perturbations) -> None:
+        self.scene, self.perturbations = scene, perturbations
+
+    def render(self, rig: Rig, pose: Pose) -> tuple[Frame, ...]:
+        """Frames from the miscalibrated rig at ``pose``, with pixel and depth noise."""
+        return self.perturbations.render(self.scene, rig, pose)
