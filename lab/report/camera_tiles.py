@@ -38,10 +38,11 @@ def camera_tiles(experiment: str | Path, out: str | Path, episode: int = 0) -> P
     tiles = []
     for cam, frame in zip(robot.rig.cameras, frames, strict=True):
         img = Image.fromarray(frame.rgb)
-        ImageDraw.Draw(img).text((3, 2), f"{math.degrees(cam.phi):+.0f} deg", fill=(255, 255, 255))
+        ImageDraw.Draw(img).text((3, 2), f"{math.degrees(cam.phi):+.0f} deg", fill=(0, 0, 0))
         tiles.append(np.asarray(img))
+        tiles.append(np.full((img.height, 3, 3), 255, dtype=np.uint8))  # a white gap between cameras
     out = Path(out)
-    Image.fromarray(np.concatenate(tiles, axis=1)).save(out)
+    Image.fromarray(np.concatenate(tiles[:-1], axis=1)).save(out)
     return out
 
 
