@@ -8,6 +8,9 @@ Three measurements, all in one process so their ratios are meaningful on a share
 2. Per-step encode cost with the frame cache against re-encoding the whole history at ``T`` = 100.
 3. A full policy step (encode + BATS + LLM + head) with 4 cameras at ``B`` = 2048, at a horizon past the
    point where the budget fills.
+4. Encode cost per image (both towers, grid pooling, projector) with the preset's random towers and with the
+   towers pretrained on lab renders (``dinov2_path: lab-dinov2``, ``siglip_path: lab-siglip``), and a 4-camera
+   policy step with the lab towers at the 4-camera fill horizon.
 """
 
 from __future__ import annotations
@@ -85,7 +88,40 @@ def run(horizons: tuple[int, ...] = HORIZONS, repeats: int = 7) -> dict:
                 pol.model.encode_images(chunk)
         reencode_ms = 1e3 * (time.perf_counter() - t0) + cached_ms
         cache[n_cam] = {"cached_ms": cached_ms, "reencode_ms": reencode_ms, "speedup": reencode_ms / cached_ms}
-    return {"rows": rows, "cache": cache}
+    return {"rows": rows, "cache": cache, "towers": tower_costs(repeats)}
+
+
+def tower_costs(repeats: int = 7, images: int = 32) -> dict[str, dict[str, float]]:
+    """Per-image encode time [ms] (a batch of ``images``) of random and lab-pretrained towers, and the
+    lab-tower checkpoint-free policy's 4-camera step at T = 100 [ms]."""
+    import torch
+
+    from lab.navfom.model import NavFoM
+    from lab.navfom.policy import NavFoMPolicy
+    from lab.navfom.shipped import TOWERS
+
+    out: dict[str, dict[str, float]] = {}
+    batch = np.random.default_rng(0).integers(0, 256, (images, 128, 128, 3), dtype=np.uint8)
+    variants = {"random towers": {}, "lab towers": {"dinov2_path": "lab-dinov2", "siglip_path": "lab-siglip"}}
+    for name, paths in variants.items():
+        if paths and not (TOWERS / "dinov2" / "config.json").is_file():
+            continue
+        model = NavFoM.from_preset("tiny", seed=0, **paths).eval()
+        with torch.inference_mode():
+            model.encode_images(batch)  # warm-up
+            times = []
+            for _ in range(repeats):
+                t0 = time.perf_counter()
+                model.encode_images(batch)
+                times.append(1e3 * (time.perf_counter() - t0) / images)
+        row = {"encode_ms_per_image": float(np.median(times))}
+        rig = _rig(4)
+        obs = _observation(rig)
+        pol = NavFoMPolicy(NavFoMPolicyConfig(checkpoint=None, budget=2048, **paths), Family.INDOOR, seed=0)
+        pol.reset("go to the red chair in the kitchen", rig)
+        row["step_4cam_ms"], _ = _timed_step(pol, obs, 100, repeats)
+        out[name] = row
+    return out
 
 
 def fill_horizon(rows: list[dict], cameras: int, budget: int = 2048) -> int:
@@ -122,3 +158,9 @@ def main(horizons: tuple[int, ...] = HORIZONS) -> None:
     for n_cam, c in res["cache"].items():
         cache.add_row(str(n_cam), f"{c['cached_ms']:.1f}", f"{c['reencode_ms']:.0f}", f"{c['speedup']:.1f}x")
     console.print(cache)
+    towers = Table(title="vision towers: encode cost per 128 px image and a 4-camera step at T = 100 (B = 2048)")
+    for col in ("towers", "encode ms / image", "4-camera step ms"):
+        towers.add_column(col, justify="right")
+    for name, row in res["towers"].items():
+        towers.add_row(name, f"{row['encode_ms_per_image']:.2f}", f"{row['step_4cam_ms']:.1f}")
+    console.print(towers)

@@ -54,3 +54,12 @@ def test_one_episode_with_navfom_configured_through_the_tower_paths():
     rec = run_episode(cfg, 0)
     assert rec.outcome in set(Outcome) and rec.outcome != Outcome.POLICY_ERROR, rec.reason
     assert rec.metrics["plans"] >= 1
+
+
+def test_bench_policy_times_both_towers_on_the_same_inputs():
+    from lab.bench.policy import tower_costs
+
+    costs = tower_costs(repeats=1, images=2)
+    assert set(costs) == {"random towers", "lab towers"}  # same shapes, so the same cost up to noise
+    for row in costs.values():
+        assert 0.0 < row["encode_ms_per_image"] < 1e3 and 0.0 < row["step_4cam_ms"] < 1e4
