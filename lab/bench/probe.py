@@ -39,7 +39,7 @@ def resolve_corpus(corpus: str | Path, cache: str | Path = DEFAULT_CACHE, log: A
     """The corpus directory to probe and whether it is the rendered probe corpus (``corpus`` lacks eval or
     train shards)."""
     from lab.pretrain.corpus import shard_paths
-    from lab.pretrain.probe import ensure_probe_corpus
+    from lab.pretrain.probe_views import ensure_probe_corpus
 
     root = Path(corpus)
     if root.is_dir() and shard_paths(root, "eval") and shard_paths(root, "train"):
@@ -168,7 +168,10 @@ def main(
     from rich.table import Table
 
     from lab.pretrain.corpus import shard_paths
-    from lab.pretrain.probe import evaluate, has_text_tower, has_towers, load_views
+    from lab.pretrain.features import has_towers
+    from lab.pretrain.probe import evaluate
+    from lab.pretrain.probe_views import load_views
+    from lab.pretrain.retrieval import has_text_tower
 
     console = Console()
     if not console.is_terminal:  # a log file or a pipe: room for the whole table

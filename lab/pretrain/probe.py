@@ -34,37 +34,38 @@ Any :class:`RetrievalModel` plugs in; :func:`load_retrieval` reads the ``towers/
 
 from __future__ import annotations
 
-import hashlib
-import json
 import math
-import re
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Literal, Protocol, runtime_checkable
+from typing import Any
 
 import numpy as np
 import torch
 from torch import nn
 
-from lab.pretrain.labels import CATEGORIES, COLOURS, DEPTH_BINS, SIDES, shard_labels
+from lab.pretrain.features import (
+    Log,
+    _quiet,
+    build_vision,
+    has_towers,
+    tiny_config,
+    tower_feature_sets,
+)
+from lab.pretrain.labels import CATEGORIES, COLOURS, DEPTH_BINS, SIDES
+from lab.pretrain.probe_views import (
+    ProbeViews,
+)
+from lab.pretrain.retrieval import (
+    RetrievalModel,
+    caption_retrieval,
+    has_text_tower,
+    load_retrieval,
+)
 
-if TYPE_CHECKING:
-    from lab.navfom.config import NavFoMConfig
-    from lab.navfom.vision import VisionEncoder
-
-Tower = Literal["both", "dinov2", "siglip"]
-TOWERS: tuple[Tower, ...] = ("both", "dinov2", "siglip")
 WEIGHT_DECAYS: tuple[float, ...] = (1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1.0)
-INIT_SEED = 0  # torch seed of the random towers (NavFoM.from_preset's default seed)
-PROBE_SEED = 1000  # corpus seed of the probe corpus rendered when a corpus has no eval shards
-Log = Callable[[str], None]
-
-
-def _quiet(_: str) -> None:
-    pass
 
 
 @contextmanager
@@ -81,83 +82,6 @@ def torch_threads(n: int | None) -> Iterator[None]:
         yield
     finally:
         torch.set_num_threads(old)
-
-
-# ---------------------------------------------------------------------------------------------------------------
-# Features
-
-
-def tiny_config(towers: str | Path | None = None) -> NavFoMConfig:
-    """The tiny preset: random towers (``towers=None``) or the ``towers/dinov2`` and ``towers/siglip``
-    ``save_pretrained`` directories."""
-    from lab.navfom.config import NavFoMConfig
-
-    if towers is None:
-        return NavFoMConfig.preset("tiny")
-    root = Path(towers)
-    return NavFoMConfig.preset("tiny", dinov2_path=str(root / "dinov2"), siglip_path=str(root / "siglip"))
-
-
-def has_towers(towers: str | Path | None) -> bool:
-    """Whether ``towers`` holds both vision towers (``dinov2/config.json`` and ``siglip/config.json``)."""
-    return towers is not None and all((Path(towers) / t / "config.json").is_file() for t in ("dinov2", "siglip"))
-
-
-def build_vision(config: NavFoMConfig, seed: int = INIT_SEED) -> VisionEncoder:
-    """NavFoM's own :class:`VisionEncoder` (projector unused), in eval mode. Random towers are drawn right after
-    ``torch.manual_seed(seed)`` (the caller's global RNG is left untouched); loaded ones ignore the seed."""
-    from lab.navfom.vision import VisionEncoder
-
-    with torch.random.fork_rng(devices=[]):
-        torch.manual_seed(seed)
-        return VisionEncoder(config, out_dim=8).eval()
-
-
-def coarse_features(encoder: VisionEncoder, images: np.ndarray, batch_size: int = 64, log: Log = _quiet) -> np.ndarray:
-    """The coarse pooled features NavFoM caches for uint8 ``(N, H, W, 3)`` images: float32 ``(N, coarse_grid**2,
-    C_dino + C_siglip)``."""
-    out = []
-    with torch.no_grad():
-        for start in range(0, len(images), batch_size):
-            _, coarse = encoder.pooled_features(np.ascontiguousarray(images[start : start + batch_size]))
-            out.append(coarse.float().cpu().numpy())
-            done = min(start + batch_size, len(images))
-            if done == len(images) or (done // batch_size) % 8 == 0:
-                log(f"  features {done}/{len(images)}")
-    if not out:
-        tokens, dim = encoder.config.coarse_grid**2, encoder.feat_dim
-        return np.zeros((0, tokens, dim), np.float32)
-    return np.concatenate(out)
-
-
-def split_towers(coarse: np.ndarray, dino_dim: int) -> dict[Tower, np.ndarray]:
-    """Flattened probe features of both towers and of each alone from ``(N, T, C_dino + C_siglip)`` coarse
-    features: ``{"both": (N, T * C), "dinov2": (N, T * C_dino), "siglip": (N, T * C_siglip)}``."""
-    n = len(coarse)
-    return {
-        "both": coarse.reshape(n, -1),
-        "dinov2": np.ascontiguousarray(coarse[:, :, :dino_dim]).reshape(n, -1),
-        "siglip": np.ascontiguousarray(coarse[:, :, dino_dim:]).reshape(n, -1),
-    }
-
-
-def tower_feature_sets(
-    encoder_config: NavFoMConfig | VisionEncoder, images: np.ndarray, batch_size: int = 64, log: Log = _quiet
-) -> dict[Tower, np.ndarray]:
-    """Probe features of every tower set from one pass through the towers (:func:`split_towers`)."""
-    from lab.navfom.vision import VisionEncoder
-
-    encoder = encoder_config if isinstance(encoder_config, VisionEncoder) else build_vision(encoder_config)
-    coarse = coarse_features(encoder, images, batch_size, log)
-    return split_towers(coarse, encoder.dino.config.hidden_size)
-
-
-def tower_features(
-    encoder_config: NavFoMConfig | VisionEncoder, images: np.ndarray, tower: Tower = "both", batch_size: int = 64
-) -> np.ndarray:
-    """The features a probe reads for each uint8 ``(N, H, W, 3)`` image: NavFoM's coarse pooled grid, flattened,
-    float32 ``(N, coarse_grid**2 * C)`` with ``C`` the channels of ``tower`` (``both``: 512 dims for tiny)."""
-    return tower_feature_sets(encoder_config, images, batch_size)[tower]
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -402,242 +326,6 @@ def run_probes(
         log(f"  {task.name}: " + ", ".join(f"{k} {v:.3f}" for k, v in row["accuracy"].items()))
         out[task.name] = row
     return out
-
-
-# ---------------------------------------------------------------------------------------------------------------
-# Probe data
-
-
-@dataclass
-class ProbeViews:
-    """Views of some shards with their labels: ``rgb`` uint8 ``(N, S, S, 3)``, ``labels`` (``shard_labels``),
-    ``caption`` / ``kind`` str ``(N,)``, ``scene`` int64 ``(N,)`` (scene seeds, the groups of a validation
-    split)."""
-
-    rgb: np.ndarray
-    labels: dict[str, np.ndarray]
-    caption: np.ndarray
-    kind: np.ndarray
-    scene: np.ndarray
-
-    def __len__(self) -> int:
-        return len(self.rgb)
-
-
-def load_views(paths: Sequence[str | Path], max_views: int | None = None, seed: int = 0) -> ProbeViews:
-    """Views of ``paths`` with their labels: all of them, or ``max_views`` drawn uniformly (seeded) across the
-    shards, in shard order."""
-    counts = []
-    for p in paths:
-        with np.load(p, allow_pickle=False) as z:
-            counts.append(len(z["caption"]))
-    total = sum(counts)
-    take = np.arange(total)
-    if max_views is not None and total > max_views:
-        take = np.sort(np.random.default_rng(seed).choice(total, max_views, replace=False))
-    parts: dict[str, list] = {k: [] for k in ("rgb", "caption", "kind", "scene")}
-    labels: list[dict[str, np.ndarray]] = []
-    offset = 0
-    for p, n in zip(paths, counts, strict=True):
-        idx = take[(take >= offset) & (take < offset + n)] - offset
-        offset += n
-        if not len(idx):
-            continue
-        with np.load(p, allow_pickle=False) as z:
-            shard = {k: z[k][idx] for k in ("rgb", "depth", "category", "colour", "instance", "caption")}
-            shard["kind"], shard["scene_seed"] = z["kind"][idx], z["scene_seed"][idx]
-        labels.append(shard_labels(shard))
-        parts["rgb"].append(shard["rgb"])
-        parts["caption"].append(shard["caption"])
-        parts["kind"].append(shard["kind"])
-        parts["scene"].append(shard["scene_seed"])
-    if not labels:
-        empty = shard_labels({k: np.zeros((0, 1, 1)) for k in ("rgb", "depth", "category", "colour", "instance")})
-        return ProbeViews(np.zeros((0, 1, 1, 3), np.uint8), empty, np.zeros(0, str), np.zeros(0, str), np.zeros(0))
-    return ProbeViews(
-        np.concatenate(parts["rgb"]),
-        {k: np.concatenate([lab[k] for lab in labels]) for k in labels[0]},
-        np.concatenate(parts["caption"]),
-        np.concatenate(parts["kind"]),
-        np.concatenate(parts["scene"]).astype(np.int64),
-    )
-
-
-def probe_corpus_specs(seed: int = PROBE_SEED, image_size: int = 128) -> list[Any]:
-    """The small probe corpus rendered when a corpus has no eval shards: every scene kind, 2 train shards
-    (4 scenes x 40 views a kind each: 1280 views) and 1 eval shard (640 views), corpus seed ``seed``."""
-    from lab.pretrain.corpus import KINDS, ShardSpec
-
-    train = [ShardSpec("train", i, seed, KINDS, 4, 40, image_size) for i in range(2)]
-    return [*train, ShardSpec("eval", 0, seed, KINDS, 4, 40, image_size)]
-
-
-def ensure_probe_corpus(cache: str | Path, specs: Sequence[Any] | None = None, log: Log = _quiet) -> Path:
-    """Render the missing shards of the probe corpus (``probe_corpus_specs``) into a directory of ``cache``
-    named by the specs' hash, so a changed corpus never reuses stale shards; returns that directory."""
-    from lab.pretrain.corpus import check_held_out, write_shard
-
-    specs = list(specs if specs is not None else probe_corpus_specs())
-    check_held_out(specs)
-    tag = hashlib.sha256(repr(specs).encode()).hexdigest()[:10]
-    root = Path(cache) / f"probe-{tag}"
-    root.mkdir(parents=True, exist_ok=True)
-    todo = [s for s in specs if not (root / s.name).is_file()]
-    for k, spec in enumerate(todo, 1):
-        t0 = time.perf_counter()
-        log(f"rendering probe shard {spec.name} ({k}/{len(todo)}: {len(spec.kinds) * spec.scenes * spec.views} views)")
-        write_shard(spec, root)
-        log(f"  {spec.name} in {time.perf_counter() - t0:.0f} s")
-    return root
-
-
-# ---------------------------------------------------------------------------------------------------------------
-# Retrieval
-
-
-@runtime_checkable
-class RetrievalModel(Protocol):
-    """An image-text model: both encoders return L2-normalised ``(N, D)`` float arrays in one space."""
-
-    def encode_images(self, images: np.ndarray) -> np.ndarray: ...
-
-    def encode_texts(self, texts: list[str]) -> np.ndarray: ...
-
-
-@dataclass(frozen=True)
-class WordTokenizer:
-    """The text tower's word vocabulary (``tokenizer.json``: ``{"vocab": [...], "max_length", "pad", "unk",
-    "eos"}``). A word's id is its index in ``vocab`` (the entries at ``pad`` / ``unk`` / ``eos`` are those tokens'
-    placeholders). A caption is lower-cased and split on spaces and commas; unknown words are ``unk``; the ids
-    are cut to ``max_length - 1``, ``eos`` is appended, and the row is right-padded with ``pad`` to exactly
-    ``max_length`` (SigLIP's text pooler reads the last position); the attention mask is 1 on words and eos."""
-
-    vocab: tuple[str, ...]
-    max_length: int
-    pad: int = 0
-    unk: int = 1
-    eos: int = 2
-    index: dict[str, int] = field(default_factory=dict, compare=False, repr=False)
-
-    def __post_init__(self) -> None:
-        specials = {self.pad, self.unk, self.eos}
-        self.index.update({w: i for i, w in enumerate(self.vocab) if i not in specials})
-
-    @classmethod
-    def from_file(cls, path: str | Path) -> WordTokenizer:
-        d = json.loads(Path(path).read_text())
-        return cls(
-            tuple(d["vocab"]), int(d["max_length"]), int(d.get("pad", 0)), int(d.get("unk", 1)), int(d.get("eos", 2))
-        )
-
-    @staticmethod
-    def words(text: str) -> list[str]:
-        return [w for w in re.split(r"[ ,]+", text.lower()) if w]
-
-    def encode(self, texts: Sequence[str]) -> tuple[torch.Tensor, torch.Tensor]:
-        """``input_ids`` and ``attention_mask``, int64 ``(M, max_length)``."""
-        ids = torch.full((len(texts), self.max_length), self.pad, dtype=torch.long)
-        mask = torch.zeros((len(texts), self.max_length), dtype=torch.long)
-        for r, text in enumerate(texts):
-            row = [*[self.index.get(w, self.unk) for w in self.words(text)][: self.max_length - 1], self.eos]
-            ids[r, : len(row)] = torch.tensor(row)
-            mask[r, : len(row)] = 1
-        return ids, mask
-
-
-@dataclass
-class SiglipRetrieval:
-    """The SigLIP vision tower with its trained text tower (:func:`load_retrieval`).
-
-    Image embedding: uint8 images resized to the vision tower's ``image_size`` (NavFoM's ``to_pixels``),
-    normalised to [-1, 1], ``last_hidden_state`` averaged over all tokens, ``image_proj``, L2 norm. Text
-    embedding: ``SiglipTextModel(input_ids, attention_mask).pooler_output``, L2 norm. Scores (SigLIP's):
-    ``exp(logit_scale) * cos + logit_bias``; top-1 only needs the cosine.
-    """
-
-    vision: Any  # SiglipVisionModel
-    text: Any  # SiglipTextModel
-    tokenizer: WordTokenizer
-    image_proj: nn.Linear
-    logit_scale: float = 0.0
-    logit_bias: float = 0.0
-    batch_size: int = 64
-
-    def encode_images(self, images: np.ndarray) -> np.ndarray:
-        from lab.navfom.vision import SIGLIP_MEAN, SIGLIP_STD, to_pixels
-
-        mean = torch.tensor(SIGLIP_MEAN).view(1, 3, 1, 1)
-        std = torch.tensor(SIGLIP_STD).view(1, 3, 1, 1)
-        out = []
-        with torch.no_grad():
-            for s in range(0, len(images), self.batch_size):
-                x = to_pixels(
-                    np.ascontiguousarray(images[s : s + self.batch_size]), self.vision.config.image_size, "cpu"
-                )
-                h = self.vision(pixel_values=(x - mean) / std).last_hidden_state.mean(1)
-                out.append(nn.functional.normalize(self.image_proj(h), dim=-1).numpy())
-        return np.concatenate(out) if out else np.zeros((0, self.image_proj.out_features), np.float32)
-
-    def encode_texts(self, texts: list[str]) -> np.ndarray:
-        out = []
-        with torch.no_grad():
-            for s in range(0, len(texts), self.batch_size):
-                ids, mask = self.tokenizer.encode(texts[s : s + self.batch_size])
-                pooled = self.text(input_ids=ids, attention_mask=mask).pooler_output
-                out.append(nn.functional.normalize(pooled, dim=-1).numpy())
-        return np.concatenate(out) if out else np.zeros((0, self.image_proj.out_features), np.float32)
-
-    def scores(self, image_emb: np.ndarray, text_emb: np.ndarray) -> np.ndarray:
-        """SigLIP logits ``(N, M)``."""
-        return math.exp(self.logit_scale) * (image_emb @ text_emb.T) + self.logit_bias
-
-
-TEXT_FILES = ("config.json", "tokenizer.json", "heads.safetensors")
-
-
-def has_text_tower(text_dir: str | Path | None) -> bool:
-    return text_dir is not None and all((Path(text_dir) / f).is_file() for f in TEXT_FILES)
-
-
-def load_retrieval(text_dir: str | Path, siglip_dir: str | Path) -> SiglipRetrieval:
-    """The retrieval model of ``text_dir`` (a ``SiglipTextModel`` ``save_pretrained`` directory plus
-    ``tokenizer.json`` and ``heads.safetensors`` with ``image_proj.weight`` ``(D, C_siglip)``, ``image_proj.bias``
-    ``(D,)``, ``logit_scale`` and ``logit_bias`` (scalars or one-element; the scale is a log, as SigLIP's)) and
-    the SigLIP vision tower of ``siglip_dir``. Local files only."""
-    from safetensors.torch import load_file
-    from transformers import SiglipTextModel, SiglipVisionModel
-
-    text_dir = Path(text_dir)
-    text = SiglipTextModel.from_pretrained(str(text_dir), local_files_only=True).eval()
-    vision = SiglipVisionModel.from_pretrained(str(siglip_dir), local_files_only=True).eval()
-    heads = load_file(str(text_dir / "heads.safetensors"))
-    w = heads["image_proj.weight"].float()
-    proj = nn.Linear(w.shape[1], w.shape[0])
-    with torch.no_grad():
-        proj.weight.copy_(w)
-        proj.bias.copy_(heads["image_proj.bias"].float())
-    return SiglipRetrieval(
-        vision,
-        text,
-        WordTokenizer.from_file(text_dir / "tokenizer.json"),
-        proj.eval(),
-        float(heads["logit_scale"].float().reshape(-1)[0]),
-        float(heads["logit_bias"].float().reshape(-1)[0]),
-    )
-
-
-def retrieval_top1(image_emb: np.ndarray, text_emb: np.ndarray, targets: np.ndarray) -> float:
-    """Share of images whose highest-scoring text (cosine; the first on ties) is ``targets[i]``."""
-    if len(image_emb) == 0:
-        return math.nan
-    return float(np.mean((np.asarray(image_emb) @ np.asarray(text_emb).T).argmax(1) == np.asarray(targets)))
-
-
-def caption_retrieval(model: RetrievalModel, images: np.ndarray, captions: Sequence[str]) -> dict[str, float]:
-    """Image-to-caption top-1 over the distinct ``captions``: ``{"top1", "chance", "n_images", "n_captions"}``."""
-    distinct, targets = np.unique(np.asarray(captions, dtype=str), return_inverse=True)
-    top1 = retrieval_top1(model.encode_images(images), model.encode_texts(list(distinct)), targets)
-    return {"top1": top1, "chance": 1.0 / max(len(distinct), 1), "n_images": len(images), "n_captions": len(distinct)}
 
 
 # ---------------------------------------------------------------------------------------------------------------

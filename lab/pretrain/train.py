@@ -4,6 +4,7 @@
 2. **siglip**: the SigLIP-shaped vision tower, a linear image projection and a small ``SiglipTextModel`` trained
    with the sigmoid loss on (view, caption) pairs (``lab.pretrain.objectives``).
 3. **dinov2**: the DINOv2-shaped tower with the configured objectives (dense label heads, DINO).
+   The two training stages live in ``lab.pretrain.siglip_stage`` and ``lab.pretrain.dinov2_stage``.
 4. **towers**: at the end of each training stage, ``save_pretrained`` directories ``OUT/towers/siglip``,
    ``OUT/towers/siglip_text`` (text tower + ``tokenizer.json`` + ``heads.safetensors``: the image projection,
    log-temperature and bias a retrieval probe needs) and ``OUT/towers/dinov2``.
@@ -18,7 +19,6 @@ the same weights as a straight run. TensorBoard scalars go to ``OUT/tb`` (``{sta
 
 from __future__ import annotations
 
-import copy
 import json
 import math
 import shutil
@@ -32,21 +32,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from lab.pretrain.augment import crop_flip, draw, jitter, normalise, to_float
 from lab.pretrain.config import PretrainConfig
-from lab.pretrain.objectives import (
-    DenseHeads,
-    DinoHead,
-    SiglipHeads,
-    caption_targets,
-    dense_losses,
-    dino_loss,
-    entropies,
-    image_embeddings,
-    patch_targets,
-    sigmoid_loss,
-    text_embeddings,
-)
 
 STAGES = ("corpus", "siglip", "dinov2")
 STREAM = {"siglip": 1, "dinov2": 2}  # batch-draw streams and init-seed offsets of the training stages
@@ -344,267 +330,6 @@ def _chunks(n: int, size: int):
         yield slice(i, min(i + size, n))
 
 
-# --- SigLIP -------------------------------------------------------------------------------------------------------
-
-
-class SiglipPair(nn.Module):
-    """The SigLIP stage's trained modules: vision tower, text tower, projection / temperature / bias."""
-
-    def __init__(self, cfg: PretrainConfig, vocab: dict[str, Any]) -> None:
-        from transformers import SiglipTextConfig, SiglipTextModel, SiglipVisionConfig, SiglipVisionModel
-
-        super().__init__()
-        sec = cfg.siglip
-        self.vision = SiglipVisionModel(SiglipVisionConfig(**sec.tower))
-        text = {**sec.text, **vocab, "projection_size": sec.embed_dim}
-        self.text = SiglipTextModel(SiglipTextConfig(**text))
-        self.heads = SiglipHeads(
-            self.vision.config.hidden_size, sec.embed_dim, sec.init_logit_scale, sec.init_logit_bias
-        )
-
-    def image(self, pixels: torch.Tensor) -> torch.Tensor:
-        return image_embeddings(self.vision, self.heads.image_proj, pixels)
-
-    def caption(self, ids: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        return text_embeddings(self.text, ids, mask)
-
-
-def siglip_stage(cfg: PretrainConfig, out: Path) -> Stage:
-    """The SigLIP stage (module docstring)."""
-    from lab.pretrain.text import WordTokenizer, swap_sides
-
-    sec = cfg.siglip
-    tok = WordTokenizer(max_length=int(sec.text.get("max_position_embeddings", 64)))
-    torch.manual_seed(cfg.seed + STREAM["siglip"])
-    pair = SiglipPair(cfg, tok.text_config())
-    train = load_split(cfg, out, "train", ("rgb", "caption"))
-    held = load_split(cfg, out, "eval", ("rgb", "caption"), limit=cfg.eval_views)
-    rgb, captions = train["rgb"], [str(c) for c in train["caption"]]
-    flipped = [swap_sides(c) for c in captions]
-    ids, mask = (torch.from_numpy(a) for a in tok(captions))
-    ids_f, mask_f = (torch.from_numpy(a) for a in tok(flipped))
-
-    def loss(step: int) -> dict[str, torch.Tensor | float]:
-        rng = batch_rng(cfg.seed, "siglip", step)
-        idx = draw_indices(rng, len(rgb), sec.batch_size)
-        d = draw(rng, len(idx), sec.augment)
-        x = jitter(crop_flip(to_float(rgb[idx]), d), d)
-        flip, ti = torch.from_numpy(d.flip)[:, None], torch.from_numpy(idx)
-        t_ids = torch.where(flip, ids_f[ti], ids[ti])
-        t_mask = torch.where(flip, mask_f[ti], mask[ti])
-        caps = [flipped[i] if f else captions[i] for i, f in zip(idx, d.flip, strict=True)]
-        targets = caption_targets(caps)
-        img = pair.image(normalise(x, SIGLIP_MEAN, SIGLIP_STD))
-        txt = pair.caption(t_ids, t_mask)
-        value = sigmoid_loss(img, txt, pair.heads.logit_scale, pair.heads.logit_bias, targets)
-        return {
-            "loss": value,
-            "temperature": float(pair.heads.logit_scale.detach().exp()),
-            "bias": float(pair.heads.logit_bias.detach()),
-            "positives": float((targets > 0).float().mean()),
-        }
-
-    held_caps = [str(c) for c in held["caption"]]
-    unique = sorted(set(held_caps))
-    u_ids, u_mask = (torch.from_numpy(a) for a in tok(unique))
-    truth = torch.tensor([unique.index(c) for c in held_caps])
-    majority = max(held_caps.count(c) for c in unique) / len(held_caps)
-
-    def evaluate() -> dict[str, float]:
-        img = torch.cat(
-            [pair.image(normalise(to_float(held["rgb"][s]), SIGLIP_MEAN, SIGLIP_STD)) for s in _chunks(len(truth), 64)]
-        )
-        txt = pair.caption(u_ids, u_mask)
-        logits = pair.heads.logit_scale.exp() * img @ txt.T + pair.heads.logit_bias
-        # the loss over the eval views' (image, caption) pairs, as in training (same-caption pairs positive)
-        targets = (truth[:, None] == truth[None, :]).float() * 2 - 1
-        pair_logits = logits[:, truth]
-        top = logits.topk(min(5, len(unique)), dim=1).indices
-        return {
-            "loss": float(-torch.nn.functional.logsigmoid(targets * pair_logits).mean()),
-            "i2t_top1": float((top[:, 0] == truth).float().mean()),
-            "i2t_top5": float((top == truth[:, None]).any(1).float().mean()),
-        }
-
-    def export() -> dict[str, str]:
-        from safetensors.torch import save_file
-
-        towers = out / "towers"
-        vision_dir = _save_tower(pair.vision, towers / "siglip")
-        text_dir = towers / "siglip_text"
-        _save_tower(pair.text, text_dir)
-        tok.save(text_dir)
-        heads = {k: v.detach().contiguous() for k, v in pair.heads.state_dict().items()}
-        save_file(heads, str(text_dir / HEADS_FILE), metadata={"image_embedding": "mean last_hidden_state"})
-        return {"siglip": vision_dir, "siglip_text": str(text_dir)}
-
-    extra = {
-        "train_views": len(rgb),
-        "eval_views": len(truth),
-        "eval_unique_captions": len(unique),
-        "eval_majority_caption": majority,
-    }
-    return Stage("siglip", pair, pair, loss, evaluate, export, extra=extra)
-
-
-def load_siglip_text(directory: str | Path) -> tuple[Any, Any, SiglipHeads]:
-    """The retrieval probe's side of the SigLIP stage: ``(SiglipTextModel, WordTokenizer, SiglipHeads)`` from
-    ``OUT/towers/siglip_text`` (image embedding: ``objectives.image_embeddings(vision, heads.image_proj, x)``)."""
-    from safetensors.torch import load_file
-    from transformers import SiglipTextModel
-
-    from lab.pretrain.text import WordTokenizer
-
-    directory = Path(directory)
-    text = SiglipTextModel.from_pretrained(str(directory), local_files_only=True)
-    state = load_file(str(directory / HEADS_FILE))
-    heads = SiglipHeads(state["image_proj.weight"].shape[1], state["image_proj.weight"].shape[0])
-    heads.load_state_dict(state)
-    return text.eval(), WordTokenizer.load(directory), heads.eval()
-
-
-# --- DINOv2 -------------------------------------------------------------------------------------------------------
-
-
-class DinoStudent(nn.Module):
-    """The DINOv2 stage's trained modules: the tower, the dense heads and the DINO head (each when used)."""
-
-    def __init__(self, cfg: PretrainConfig) -> None:
-        from transformers import Dinov2Config, Dinov2Model
-
-        super().__init__()
-        sec = cfg.dinov2
-        self.tower = Dinov2Model(Dinov2Config(**sec.tower))
-        dim = self.tower.config.hidden_size
-        self.dense = DenseHeads(dim) if "dense" in sec.objectives else None
-        self.head = (
-            DinoHead(dim, sec.head_hidden, sec.head_bottleneck, sec.prototypes) if "dino" in sec.objectives else None
-        )
-
-
-class DinoState(nn.Module):
-    """Everything the DINOv2 stage checkpoints: the student, the EMA teacher (tower + head) and the centre."""
-
-    def __init__(self, cfg: PretrainConfig) -> None:
-        super().__init__()
-        self.student = DinoStudent(cfg)
-        self.teacher: nn.Module | None = None
-        if self.student.head is not None:
-            self.teacher = nn.ModuleDict(
-                {"tower": copy.deepcopy(self.student.tower), "head": copy.deepcopy(self.student.head)}
-            )
-            self.teacher.requires_grad_(False)
-            self.teacher.eval()
-            self.register_buffer("center", torch.zeros(cfg.dinov2.prototypes))
-
-
-def dinov2_stage(cfg: PretrainConfig, out: Path) -> Stage:
-    """The DINOv2 stage (module docstring)."""
-    sec = cfg.dinov2
-    torch.manual_seed(cfg.seed + STREAM["dinov2"])
-    state = DinoState(cfg)
-    student, teacher = state.student, state.teacher
-    dense, dino = "dense" in sec.objectives, "dino" in sec.objectives
-    patch = int(student.tower.config.patch_size)
-    keys = ("rgb", "category", "colour", "depth") if dense else ("rgb",)
-    train = load_split(cfg, out, "train", keys)
-    held = load_split(cfg, out, "eval", ("rgb", "category", "colour", "depth"), limit=cfg.eval_views)
-    rgb = train["rgb"]
-    views = 2 if dino else 1
-
-    def loss(step: int) -> dict[str, torch.Tensor | float]:
-        rng = batch_rng(cfg.seed, "dinov2", step)
-        idx = draw_indices(rng, len(rgb), sec.batch_size)
-        base = to_float(rgb[idx])
-        maps = None
-        if dense:
-            maps = torch.from_numpy(np.stack([train["category"][idx], train["colour"][idx]], 1)).float()
-            maps = torch.cat([maps, torch.from_numpy(train["depth"][idx][:, None].astype(np.float32))], 1)
-        xs, targets = [], []
-        for _ in range(views):
-            d = draw(rng, len(idx), sec.augment)
-            xs.append(jitter(crop_flip(base, d), d))
-            if maps is not None:
-                m = crop_flip(maps, d, mode="nearest")
-                targets.append(patch_targets(m[:, 0].round().long(), m[:, 1].round().long(), m[:, 2], patch))
-        pixels = normalise(torch.cat(xs), IMAGENET_MEAN, IMAGENET_STD)
-        tokens = student.tower(pixel_values=pixels).last_hidden_state
-        res: dict[str, torch.Tensor | float] = {}
-        total = tokens.new_zeros(())
-        if dense:
-            target = {k: torch.cat([t[k] for t in targets]) for k in targets[0]}
-            parts = dense_losses(student.dense(tokens[:, 1:]), target, sec.object_weight)
-            total = total + sec.category_weight * parts["category"] + sec.colour_weight * parts["colour"]
-            total = total + sec.depth_weight * parts["depth"]
-            res.update({f"dense_{k}": v for k, v in parts.items()})
-        if dino:
-            s = student.head(tokens[:, 0]).view(views, len(idx), -1)
-            with torch.no_grad():
-                t = teacher["head"](teacher["tower"](pixel_values=pixels).last_hidden_state[:, 0])
-                t = t.view(views, len(idx), -1)
-            value = dino_loss(s, t, state.center, sec.student_temp, sec.teacher_temp)
-            per, marginal = entropies(t, state.center, sec.teacher_temp)
-            with torch.no_grad():
-                state.center.mul_(sec.center_momentum).add_(t.flatten(0, 1).mean(0), alpha=1 - sec.center_momentum)
-            total = total + sec.dino_weight * value
-            res.update({"dino": value, "teacher_entropy": per, "teacher_marginal_entropy": marginal})
-        res["loss"] = total
-        return res
-
-    def after_step(step: int) -> None:
-        if teacher is None:
-            return
-        m = 1.0 - (1.0 - sec.momentum) * 0.5 * (1.0 + math.cos(math.pi * (step + 1) / sec.steps))
-        with torch.no_grad():
-            for mod, src in ((teacher["tower"], student.tower), (teacher["head"], student.head)):
-                for pt, ps in zip(mod.parameters(), src.parameters(), strict=True):
-                    pt.mul_(m).add_(ps.detach(), alpha=1.0 - m)
-
-    held_t = patch_targets(
-        torch.from_numpy(held["category"]).long(),
-        torch.from_numpy(held["colour"]).long(),
-        torch.from_numpy(held["depth"].astype(np.float32)),
-        patch,
-    )
-    objects = held_t["category"] > 0
-
-    def evaluate() -> dict[str, float]:
-        res: dict[str, float] = {}
-        towers = {"student": student.tower, **({"teacher": teacher["tower"]} if teacher is not None else {})}
-        for who, tower in towers.items():
-            toks = [
-                tower(pixel_values=normalise(to_float(held["rgb"][s]), IMAGENET_MEAN, IMAGENET_STD)).last_hidden_state
-                for s in _chunks(len(objects), 64)
-            ]
-            tokens = torch.cat(toks)
-            if dense:
-                pred = student.dense(tokens[:, 1:])
-                for k, v in dense_losses(pred, held_t, sec.object_weight).items():
-                    res[f"{who}_dense_{k}"] = float(v)
-                cat = pred["category"].argmax(-1)
-                col = pred["colour"].argmax(-1)
-                res[f"{who}_category_acc"] = float((cat == held_t["category"]).float().mean())
-                res[f"{who}_object_category_acc"] = float((cat == held_t["category"])[objects].float().mean())
-                res[f"{who}_object_colour_acc"] = float((col == held_t["colour"])[objects].float().mean())
-            if who == "teacher":
-                out_t = teacher["head"](tokens[:, 0])
-                per, marginal = entropies(out_t, state.center, sec.teacher_temp)
-                res.update({"teacher_entropy": per, "teacher_marginal_entropy": marginal})
-        return res
-
-    def export() -> dict[str, str]:
-        tower = teacher["tower"] if teacher is not None and sec.export == "teacher" else student.tower
-        return {"dinov2": _save_tower(tower, out / "towers" / "dinov2")}
-
-    extra = {
-        "train_views": len(rgb),
-        "eval_views": len(objects),
-        "eval_object_patch_share": float(objects.float().mean()),
-        "exported": sec.export if dino else "student",
-    }
-    return Stage("dinov2", state, student, loss, evaluate, export, after_step, extra)
-
-
 # --- entry point --------------------------------------------------------------------------------------------------
 
 
@@ -620,6 +345,9 @@ def pretrain(cfg: PretrainConfig, quiet: bool = False, stage: str = "all", until
     """
     from rich.console import Console
     from torch.utils.tensorboard import SummaryWriter
+
+    from lab.pretrain.dinov2_stage import dinov2_stage
+    from lab.pretrain.siglip_stage import siglip_stage
 
     if stage not in (*STAGES, "all"):
         raise ValueError(f"stage: expected one of {', '.join((*STAGES, 'all'))}, got {stage!r}")

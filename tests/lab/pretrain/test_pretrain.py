@@ -77,7 +77,7 @@ def test_tiny_pretrain_writes_towers_navfom_loads(tmp_path, corpus):
     from transformers import Dinov2Model, SiglipTextModel, SiglipVisionModel
 
     from lab.navfom.vision import VisionEncoder
-    from lab.pretrain.train import load_siglip_text
+    from lab.pretrain.siglip_stage import load_siglip_text
 
     out = _run_dir(tmp_path, corpus, "run")
     summary = pretrain(_cfg(out), quiet=True)

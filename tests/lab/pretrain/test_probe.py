@@ -10,23 +10,11 @@ import pytest
 import torch
 
 from lab.pretrain.corpus import ShardSpec, shard_paths, write_shard
+from lab.pretrain.features import build_vision, tiny_config, tower_features
 from lab.pretrain.labels import CATEGORIES
-from lab.pretrain.probe import (
-    TASKS,
-    WordTokenizer,
-    balanced_accuracy,
-    build_vision,
-    caption_retrieval,
-    evaluate,
-    fit_probe,
-    load_retrieval,
-    load_views,
-    retrieval_top1,
-    score,
-    tiny_config,
-    torch_threads,
-    tower_features,
-)
+from lab.pretrain.probe import TASKS, balanced_accuracy, evaluate, fit_probe, score, torch_threads
+from lab.pretrain.probe_views import load_views
+from lab.pretrain.retrieval import WordTokenizer, caption_retrieval, load_retrieval, retrieval_top1
 
 
 @pytest.fixture(autouse=True)
