@@ -160,9 +160,10 @@ class PyBulletScene:
 
 class GeneratedScene(PyBulletScene):
     """A scene generated from a seed by ``_build(cfg, rng)``; ``cfg.seed``, when set, overrides the episode's
-    seed. A build that fails closes the physics client before the error propagates."""
+    seed. A build that fails closes the physics client before the error propagates. ``episode`` (the episode's
+    index) is for scenes that hold one fixed case per episode (``scenes.protocol``); generated ones ignore it."""
 
-    def __init__(self, cfg, seed: int) -> None:
+    def __init__(self, cfg, seed: int, episode: int = 0) -> None:
         seed = cfg.seed if cfg.seed is not None else seed
         super().__init__(seed, use_egl=cfg.renderer == "egl")
         self.cfg = cfg

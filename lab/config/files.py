@@ -17,7 +17,10 @@ from lab.config.loader import ConfigError, clip_path, load_raw, read_yaml_mappin
 
 
 def file_kind(raw: dict[str, Any]) -> str:
-    """``study``, ``sweep``, ``collection``, ``evaluation``, ``training``, ``pretraining`` or ``experiment``."""
+    """``study``, ``sweep``, ``collection``, ``evaluation``, ``training``, ``pretraining``, ``protocol cases`` or
+    ``experiment``."""
+    if "cases" in raw and "kind" in raw:
+        return "protocol cases"
     if "study" in raw:
         return "study"
     if "sweep" in raw:
@@ -60,6 +63,13 @@ def validate_file(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
         p = load_pretrain_config(path, overrides)
         views = (p.corpus.train_shards + p.corpus.eval_shards) * len(p.corpus.kinds) * p.corpus.scenes_per_kind
         return f"{path}: ok (pretraining: {views * p.corpus.views} views, {p.siglip.steps} + {p.dinov2.steps} steps)"
+    if kind == "protocol cases":
+        from scenes.protocol.cases import load_cases
+
+        if overrides:
+            raise ConfigError(f"{path}: a case file takes no --set overrides")
+        cases = load_cases(str(path))
+        return f"{path}: ok (protocol cases: {len(cases.cases)} {cases.kind} cases)"
     from lab.config.loader import dump_resolved, load_experiment
 
     raw = load_raw(path, overrides)

@@ -296,7 +296,8 @@ def config_hash(cfg: ExperimentConfig) -> str:
 
     Output settings and the episode count are left out: neither changes what episode ``i`` does, so asking
     for more episodes of the same experiment resumes it instead of starting over. Every ``checkpoint`` the
-    config names adds its content fingerprint: new weights under the same name are a new experiment.
+    config names adds its content fingerprint: new weights under the same name are a new experiment; so does a
+    protocol scene's case file.
     """
     data = cfg.model_dump(mode="json", exclude={"output", "episodes"})
     weights = _checkpoint_fingerprints(data)
@@ -307,8 +308,9 @@ def config_hash(cfg: ExperimentConfig) -> str:
 
 def _checkpoint_fingerprints(node: Any, where: str = "") -> dict[str, str]:
     """``{field path: fingerprint}`` of every ``checkpoint`` and vision-tower path in a dumped config (policy,
-    learner, the remote policy's local section)."""
+    learner, the remote policy's local section), and of the protocol scene's case file."""
     from lab.navfom.shipped import checkpoint_fingerprint, resolve_tower
+    from scenes.protocol.cases import cases_fingerprint
 
     out: dict[str, str] = {}
     if isinstance(node, dict):
@@ -316,6 +318,10 @@ def _checkpoint_fingerprints(node: Any, where: str = "") -> dict[str, str]:
             path = f"{where}.{key}" if where else str(key)
             if key in ("checkpoint", "dinov2_path", "siglip_path") and isinstance(value, str):
                 fp = checkpoint_fingerprint(resolve_tower(value))  # weights, by content: new towers, new run
+                if fp is not None:
+                    out[path] = fp
+            elif key == "cases" and isinstance(value, str) and node.get("type") == "protocol":
+                fp = cases_fingerprint(value)  # edited cases under the same name are a new experiment
                 if fp is not None:
                     out[path] = fp
             else:

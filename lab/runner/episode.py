@@ -70,7 +70,7 @@ def run_episode(
             the policy the loop uses (demonstration recorders wrap the expert this way).
     """
     seed = episode_seed(cfg.seed, index)
-    scene = scenes.make(cfg.scene, seed)
+    scene = scenes.make(cfg.scene, seed, index)
     try:
         return _run(cfg, index, seed, scene, record_video, wrap_policy)
     finally:

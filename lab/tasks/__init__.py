@@ -23,6 +23,7 @@ TASKS.add(
 )
 TASKS.add("tracking", config="lab.tasks.config:TrackingTaskConfig", factory="lab.tasks.tracking:TrackingTask")
 TASKS.add("uav_vln", config="lab.tasks.config:UavVlnTaskConfig", factory="lab.tasks.uav_vln:UavVlnTask")
+TASKS.add("protocol", config="lab.tasks.config:ProtocolTaskConfig", factory="lab.tasks.protocol:protocol_task")
 
 
 def make(cfg: Any, scene: Any, body: Any, rng: np.random.Generator) -> Any:

@@ -181,3 +181,32 @@ class UavVlnTaskConfig(Section):
         if self.altitude[1] < self.altitude[0]:
             raise ValueError(f"altitude: max {self.altitude[1]} is below min {self.altitude[0]}")
         return self
+
+
+class ProtocolTaskConfig(Section):
+    """The task a protocol case records (``lab.tasks.protocol``): VLN, object search or person tracking, with the
+    case's start, targets, people and instruction (the scene must be ``type: protocol``)."""
+
+    scenes: ClassVar[tuple[str, ...]] = ("protocol",)
+    bodies: ClassVar[tuple[str, ...]] = ("wheeled", "quadruped")
+
+    type: Literal["protocol"] = "protocol"
+    success_radius: bounded(0.0, 5.0, open_lo=True) = Field(
+        1.0, description="vln / search: distance to the goal object's footprint [m]"
+    )
+    view_range: float = Field(5.0, gt=0.5, le=30.0, description="search / tracking: farthest in view [m]")
+    band: tuple[bounded(0.0, 20.0), bounded(0.0, 20.0, open_lo=True)] = Field(
+        (1.0, 3.0), description="tracking: following distance band [m]"
+    )
+    follow_distance: bounded(0.0, 20.0, open_lo=True) = Field(
+        1.3, description="tracking: distance the expert keeps behind the person [m]"
+    )
+    require_stop: bool = Field(True, description="vln / search: success needs the stop plan in the goal region")
+
+    @model_validator(mode="after")
+    def _band(self) -> ProtocolTaskConfig:
+        if self.band[1] <= self.band[0]:
+            raise ValueError(f"band: max {self.band[1]} must exceed min {self.band[0]}")
+        if not self.band[0] <= self.follow_distance <= self.band[1]:
+            raise ValueError(f"follow_distance must lie in the band {self.band}")
+        return self

@@ -57,30 +57,17 @@ class TrackingTask(Task):
     """
 
     def __init__(self, cfg: TrackingTaskConfig, scene, body: BodySpec, rng: np.random.Generator) -> None:
-        if body.dims != 2:
-            raise TaskSetupError("tracking is for ground bodies")
         if cfg.shirt is not None and cfg.shirt not in PALETTE:
             raise TaskSetupError(f"unknown shirt colour '{cfg.shirt}' (known: {', '.join(sorted(PALETTE))})")
-        self.cfg, self.scene, self.rig = cfg, scene, body.rig
-        self.body_radius = body.radius
-        self.dims, self.require_stop = 2, True
-        self.success_radius = cfg.band[1]
-        self.min_distance_seen = math.inf
+        self._common(cfg, scene, body)
         palette = sorted(PALETTE)
         self.shirt = cfg.shirt or palette[int(rng.integers(len(palette)))]
-        # People walk where the follower fits too: its trail must be drivable.
-        self.walk_radius = max(people.RADIUS, body.radius) + 0.05
-        clearance = scene.clearance_map
-        free, cost = clearance > self.walk_radius, wall_cost(clearance, self.walk_radius)
-        self.walk_free = free
-        grid = scene.occupancy
-
+        grid, free = scene.occupancy, self.walk_free
         goals = _room_goals(scene, free)
 
         def walker(position: np.ndarray, heading: float) -> Walker:
             speed = float(rng.uniform(*cfg.speed))
-            child = np.random.default_rng(rng.integers(2**63))
-            return Walker(grid, free, cost, child, speed, position, heading, goals)
+            return self._walker(goals, np.random.default_rng(rng.integers(2**63)), speed, position, heading)
 
         self.start, self.target = self._place(scene, rng, grid, free, walker)
         self.distractors: list[Walker] = []
@@ -95,11 +82,36 @@ class TrackingTask(Task):
             self.distractors.append(w)
         others = [c for c in palette if c != self.shirt]
         shirts = [self.shirt if cfg.hard else others[int(k) % len(others)] for k in rng.permutation(len(others))]
+        self._add_people(shirts)
+        self.instruction = TEMPLATES[int(rng.integers(len(TEMPLATES)))].format(c=self.shirt)
+
+    def _common(self, cfg: TrackingTaskConfig, scene, body: BodySpec) -> None:
+        """What every tracking episode sets up before placing people: the body, the band, the walkable floor."""
+        if body.dims != 2:
+            raise TaskSetupError("tracking is for ground bodies")
+        self.cfg, self.scene, self.rig = cfg, scene, body.rig
+        self.body_radius = body.radius
+        self.dims, self.require_stop = 2, True
+        self.success_radius = cfg.band[1]
+        self.min_distance_seen = math.inf
+        # People walk where the follower fits too: its trail must be drivable.
+        self.walk_radius = max(people.RADIUS, body.radius) + 0.05
+        clearance = scene.clearance_map
+        self.walk_free = clearance > self.walk_radius
+        self.walk_cost = wall_cost(clearance, self.walk_radius)
+
+    def _walker(self, goals: list[np.ndarray], rng: np.random.Generator, speed: float, position, heading) -> Walker:
+        """A person walking between ``goals`` (groups of points [m]) at ``speed`` [m/s] from ``position``."""
+        return Walker(self.scene.occupancy, self.walk_free, self.walk_cost, rng, speed, position, heading, goals)
+
+    def _add_people(self, shirts: list[str]) -> None:
+        """The people's bodies (the target in ``self.shirt``, the distractors in ``shirts``), the trail, the
+        oracle and the logs, once ``start``, ``target`` and ``distractors`` are set."""
+        scene = self.scene
         self.body_ids = [people.add_person(scene.client, self.shirt, *self.target.position, self.target.heading)]
         for w, shirt in zip(self.distractors, shirts, strict=False):
             self.body_ids.append(people.add_person(scene.client, shirt, *w.position, w.heading))
         self.trail = [self.start.xy, self.target.position.copy()]
-        self.instruction = TEMPLATES[int(rng.integers(len(TEMPLATES)))].format(c=self.shirt)
         self._oracle = FollowOracle(self)
         self._t = 0.0
         self._pose = self.start

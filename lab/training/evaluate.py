@@ -6,8 +6,9 @@ local pool or Ray), with the evaluation's own seed, so the scenes differ from th
 ``collections:`` (collection files) or ``data:`` (datasets) given, the evaluation checks that no evaluated
 scene seed occurs in the training data and says so. Collection files suffice on a fresh clone: a source's
 episode seeds are a function of its seed and episode index, so they are the dataset's seeds without the
-data; datasets that are absent are named as not checked. The result is a table of SR and SPL per
-(experiment, policy, rig), in markdown, CSV and JSON.
+data; datasets that are absent are named as not checked. The result is a table per (experiment, policy, rig)
+of the file's ``metrics`` (SR and SPL by default; nDTW, TR and CR for the protocol), each with its 95 %
+interval, in markdown, CSV and JSON.
 """
 
 from __future__ import annotations
@@ -15,8 +16,9 @@ from __future__ import annotations
 import csv
 import json
 import math
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 from pydantic import Field
 
@@ -52,6 +54,9 @@ class EvalConfig(_Section):
             experiment's section (keeps e.g. the UAV expert's waypoint spacing).
         rigs: name -> camera sections (``robot.cameras``).
         tasks: the experiments.
+        metrics: the table's columns per rig, each a mean with its 95 % interval (:data:`METRICS`): ``sr``
+            success rate, ``spl``, ``ndtw`` (against the reference path), ``tr`` tracking rate (share of the
+            episode following), ``cr`` collision rate (share of episodes with a collision).
     """
 
     name: str = Field("eval", pattern=r"^[A-Za-z0-9_.-]+$")
@@ -64,6 +69,17 @@ class EvalConfig(_Section):
     policies: dict[str, dict[str, Any]] = Field(..., min_length=1)
     rigs: dict[str, list[dict[str, Any]]] = Field(..., min_length=1)
     tasks: list[EvalTask] = Field(..., min_length=1)
+    metrics: list[Literal["sr", "spl", "ndtw", "tr", "cr"]] = Field(default_factory=lambda: ["sr", "spl"], min_length=1)
+
+
+# column -> (the store's metric name, its interval, read from a results row; None where the row lacks it)
+METRICS: dict[str, tuple[str, str, Callable[[dict[str, Any]], float | None]]] = {
+    "sr": ("success", "SR", lambda r: float(r["outcome"] == "success")),
+    "spl": ("spl", "SPL", lambda r: float(r["metrics"].get("spl", 0.0) or 0.0)),
+    "ndtw": ("ndtw", "nDTW", lambda r: r["metrics"].get("ndtw")),
+    "tr": ("tracking_rate", "TR", lambda r: r["metrics"].get("tracking_rate")),
+    "cr": ("collided", "CR", lambda r: r["metrics"].get("collided")),
+}
 
 
 def load_eval_config(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> tuple[EvalConfig, Path]:
@@ -183,25 +199,7 @@ def evaluate(
             rows = [r for r in res.rows if r["cell"] == cell.index]
             eval_seeds |= {int(r["seed"]) for r in rows}
             policy, rig = names[cell.index]
-            sr, sr_lo, sr_hi = _mean_ci("success", [float(r["outcome"] == "success") for r in rows])
-            spl, spl_lo, spl_hi = _mean_ci("spl", [float(r["metrics"].get("spl", 0.0) or 0.0) for r in rows])
-            table.append(
-                {
-                    "task": task.name,
-                    "policy": policy,
-                    "rig": rig,
-                    "episodes": len(rows),
-                    "sr": sr,
-                    "sr_lo95": sr_lo,
-                    "sr_hi95": sr_hi,
-                    "spl": spl,
-                    "spl_lo95": spl_lo,
-                    "spl_hi95": spl_hi,
-                    "collisions": sum(float(r["metrics"].get("collisions", 0.0) or 0.0) for r in rows)
-                    / max(len(rows), 1),
-                    "outcomes": _count([r["outcome"] for r in rows]),
-                }
-            )
+            table.append(_row(task.name, policy, rig, rows, cfg.metrics))
     held = ""
     if cfg.data or cfg.collections:
         held = held_out_check(cfg, base, eval_seeds, collected)
@@ -212,11 +210,31 @@ def evaluate(
     return table
 
 
-def _sr_text(row: dict[str, Any]) -> str:
-    """``"34 % [22, 48]"``: SR and its Wilson interval in percent (the interval from 3 episodes on)."""
-    text = f"{100 * row['sr']:.0f} %"
-    if math.isfinite(row["sr_lo95"]) and math.isfinite(row["sr_hi95"]):
-        text += f" [{100 * row['sr_lo95']:.0f}, {100 * row['sr_hi95']:.0f}]"
+def _row(task: str, policy: str, rig: str, rows: list[dict[str, Any]], metrics: list[str]) -> dict[str, Any]:
+    """One table row: each metric's mean and 95 % interval over ``rows`` (NaN where no row has the metric), the
+    mean number of collisions and the outcome counts."""
+    row: dict[str, Any] = {"task": task, "policy": policy, "rig": rig, "episodes": len(rows)}
+    for key in dict.fromkeys(["sr", "spl", *metrics]):
+        name, _, read = METRICS[key]
+        values = [float(v) for v in map(read, rows) if v is not None]
+        mean, lo, hi = _mean_ci(name, values) if values else (math.nan, math.nan, math.nan)
+        row.update({key: mean, f"{key}_lo95": lo, f"{key}_hi95": hi})
+    row["collisions"] = sum(float(r["metrics"].get("collisions", 0.0) or 0.0) for r in rows) / max(len(rows), 1)
+    row["outcomes"] = _count([r["outcome"] for r in rows])
+    return row
+
+
+def _cell_text(row: dict[str, Any] | None, key: str) -> str:
+    """``"34 % [22, 48]"`` for rates and scores in percent with the interval (from 3 episodes on); ``"0.81"`` for
+    SPL; ``-`` where the task has no such metric."""
+    if row is None or not math.isfinite(row[key]):
+        return "-"
+    if key == "spl":
+        return f"{row[key]:.2f}"
+    text = f"{100 * row[key]:.0f} %"
+    lo, hi = row[f"{key}_lo95"], row[f"{key}_hi95"]
+    if math.isfinite(lo) and math.isfinite(hi):
+        text += f" [{100 * lo:.0f}, {100 * hi:.0f}]"
     return text
 
 
@@ -235,18 +253,17 @@ def _write(out: Path, cfg: EvalConfig, table: list[dict[str, Any]], held: str, q
         for row in table:
             w.writerow({k: v for k, v in row.items() if k != "outcomes"})
     rigs = list(cfg.rigs)
-    head = "| task | policy | " + " | ".join(f"SR {r} | SPL {r}" for r in rigs) + " |"
-    lines = [f"# {cfg.name}{' (quick)' if quick else ''}: SR / SPL on held-out scenes (seed {cfg.seed})", ""]
+    keys = list(dict.fromkeys(cfg.metrics))
+    head = "| task | policy | " + " | ".join(f"{METRICS[k][1]} {r}" for r in rigs for k in keys) + " |"
+    shown = " / ".join(METRICS[k][1] for k in keys)
+    lines = [f"# {cfg.name}{' (quick)' if quick else ''}: {shown} on held-out scenes (seed {cfg.seed})", ""]
     if held:
         lines += [held, ""]
-    lines += [head, "|" + " --- |" * (2 + 2 * len(rigs))]
+    lines += [head, "|" + " --- |" * (2 + len(keys) * len(rigs))]
     by = {(r["task"], r["policy"], r["rig"]): r for r in table}
     for task in dict.fromkeys(r["task"] for r in table):
         for policy in cfg.policies:
-            cells = []
-            for rig in rigs:
-                r = by.get((task, policy, rig))
-                cells += [_sr_text(r), f"{r['spl']:.2f}"] if r else ["-", "-"]
+            cells = [_cell_text(by.get((task, policy, rig)), k) for rig in rigs for k in keys]
             lines.append(f"| {task} | {policy} | " + " | ".join(cells) + " |")
     n = {r["episodes"] for r in table}
     lines += ["", f"episodes per cell: {sorted(n)}"]

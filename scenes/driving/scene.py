@@ -47,7 +47,7 @@ class DrivingScene(PyBulletScene):
         log: per-step boxes of every vehicle, see :meth:`traffic_log`.
     """
 
-    def __init__(self, cfg: DrivingSceneConfig, seed: int) -> None:
+    def __init__(self, cfg: DrivingSceneConfig, seed: int, episode: int = 0) -> None:
         seed = cfg.seed if cfg.seed is not None else seed
         super().__init__(seed, use_egl=cfg.renderer == "egl")
         try:

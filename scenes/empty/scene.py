@@ -12,7 +12,7 @@ from scenes.world import PyBulletScene, add_floor
 class EmptyScene(PyBulletScene):
     """A ``size`` x ``size`` m floor centred on the origin, bordered by nothing."""
 
-    def __init__(self, cfg: EmptySceneConfig, seed: int) -> None:
+    def __init__(self, cfg: EmptySceneConfig, seed: int, episode: int = 0) -> None:
         super().__init__(seed, use_egl=cfg.renderer == "egl")
         half = cfg.size / 2
         self.floor_id = add_floor(self.client, half, (0.75, 0.75, 0.72, 1.0))
