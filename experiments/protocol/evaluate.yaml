@@ -1,7 +1,7 @@
 # The paper's real-world test protocol in the lab: 110 fixed cases in a 5 x 5 m room with furniture (50 VLN, 30
-# object search, 30 person tracking among distractors: experiments/protocol/cases/), every case on every ground
-# body (wheeled, quadruped template, quadruped multibody) with one front camera and with four cameras, NavFoM
-# beside the expert (the ceiling). Columns: SR, SPL, nDTW, TR (tracking rate), CR (collision rate), each with
+# object search, 30 person tracking among distractors: experiments/protocol/cases/), every case on every body
+# (wheeled, quadruped template, quadruped multibody, the UAV flying at 1.2 m) with one front camera and with four
+# cameras, NavFoM beside the expert (the ceiling). Columns: SR, SPL, nDTW, TR (tracking rate), CR (collision rate), each with
 # its 95 % interval.
 #   navlab evaluate experiments/protocol/evaluate.yaml            (all cells; hours on 2 cores)
 #   navlab evaluate experiments/protocol/evaluate.yaml --quick    (2 cases a cell)
@@ -33,3 +33,6 @@ tasks:
   - {name: vln_quadruped_multibody, experiment: vln_quadruped_multibody.yaml, episodes: 50}
   - {name: search_quadruped_multibody, experiment: search_quadruped_multibody.yaml}
   - {name: tracking_quadruped_multibody, experiment: tracking_quadruped_multibody.yaml}
+  - {name: vln_uav, experiment: vln_uav.yaml, episodes: 50}
+  - {name: search_uav, experiment: search_uav.yaml}
+  - {name: tracking_uav, experiment: tracking_uav.yaml}

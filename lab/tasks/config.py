@@ -188,7 +188,7 @@ class ProtocolTaskConfig(Section):
     case's start, targets, people and instruction (the scene must be ``type: protocol``)."""
 
     scenes: ClassVar[tuple[str, ...]] = ("protocol",)
-    bodies: ClassVar[tuple[str, ...]] = ("wheeled", "quadruped")
+    bodies: ClassVar[tuple[str, ...]] = ("wheeled", "quadruped", "uav")
 
     type: Literal["protocol"] = "protocol"
     success_radius: bounded(0.0, 5.0, open_lo=True) = Field(
@@ -202,6 +202,9 @@ class ProtocolTaskConfig(Section):
         1.3, description="tracking: distance the expert keeps behind the person [m]"
     )
     require_stop: bool = Field(True, description="vln / search: success needs the stop plan in the goal region")
+    altitude: bounded(0.3, 2.2) = Field(
+        1.2, description="flying bodies: the altitude they start and fly at [m]; goals are measured in (x, y)"
+    )
 
     @model_validator(mode="after")
     def _band(self) -> ProtocolTaskConfig:

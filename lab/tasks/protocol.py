@@ -12,6 +12,7 @@ tracking episode, with the start, targets, people and instruction the case recor
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 
@@ -23,7 +24,7 @@ from lab.tasks.object_search import ObjectSearchTask
 from lab.tasks.route import RouteOracle, join, leg, wall_cost
 from lab.tasks.targets import object_goal_oracle
 from lab.tasks.tracking import TrackingTask
-from lab.types import Pose
+from lab.types import Family, Pose
 from scenes.protocol.cases import Case, Person
 
 
@@ -32,13 +33,14 @@ def protocol_task(cfg: ProtocolTaskConfig, scene, body: BodySpec, rng: np.random
     case: Case | None = getattr(scene, "case", None)  # a config check cannot see the scene: say what is wrong
     if case is None:
         raise TaskSetupError("task protocol needs scene type protocol")
-    if body.dims != 2:
-        raise TaskSetupError("protocol cases are for ground bodies")
-    if case.kind == "vln":
-        return ProtocolVLNTask(cfg, scene, body, case)
-    if case.kind == "search":
-        return ProtocolSearchTask(cfg, scene, body, case)
-    return ProtocolTrackingTask(cfg, scene, body, case)
+    flying = body.dims == 3
+    if flying:  # measured on the floor plan (x, y) as a ground body's, flown at the configured altitude
+        body = dataclasses.replace(body, family=Family.INDOOR)
+    kinds = {"vln": ProtocolVLNTask, "search": ProtocolSearchTask, "tracking": ProtocolTrackingTask}
+    task = kinds[case.kind](cfg, scene, body, case)
+    if flying:
+        task.start = Pose(task.start.x, task.start.y, cfg.altitude, task.start.yaw)
+    return task
 
 
 def _start(case: Case) -> Pose:

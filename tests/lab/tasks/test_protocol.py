@@ -82,6 +82,19 @@ def test_the_task_needs_a_protocol_scene_and_a_ground_body():
         validate({"scene": {"type": "protocol"}, "task": {"type": "protocol", "follow_distance": 4.0}})
 
 
+def test_a_flying_body_starts_at_the_altitude_and_is_measured_on_the_floor_plan():
+    from lab.types import Family
+
+    scene = scenes.make(ProtocolSceneConfig(cases="vln"), 0, 2)
+    try:
+        body = BodySpec(0.25, Family.UAV, DEFAULT_RIG)
+        task = tasks.make(ProtocolTaskConfig(altitude=1.4), scene, body, np.random.default_rng(0))
+        assert task.start.z == pytest.approx(1.4) and task.dims == 2
+        assert task.where(task.start).shape == (2,)
+    finally:
+        scene.close()
+
+
 @pytest.mark.episodes
 @pytest.mark.parametrize("kind", ["vln", "search", "tracking"])
 def test_the_expert_completes_a_case_of_each_kind(kind):
