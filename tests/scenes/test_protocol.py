@@ -20,7 +20,9 @@ def test_the_shipped_sets_hold_the_papers_110_cases():
     assert len(set(ids)) == 110
     for case in load_cases("vln").cases:
         assert case.via != case.target and len(case.route) == 3
-        assert case.obstacles[case.via].label in case.instruction and case.obstacles[case.target].label in case.instruction
+        assert (
+            case.obstacles[case.via].label in case.instruction and case.obstacles[case.target].label in case.instruction
+        )
     for case in load_cases("tracking").cases:
         assert 1 <= len(case.distractors) <= 2 and len(case.walk_points) >= 3
         assert case.person.shirt not in {d.shirt for d in case.distractors}

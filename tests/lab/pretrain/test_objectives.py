@@ -12,7 +12,18 @@ from torch.nn import functional as fn
 from lab.pretrain.augment import crop_flip, draw, jitter
 from lab.pretrain.captions import WORDS
 from lab.pretrain.config import AugmentSection
-from lab.pretrain.objectives import caption_targets, dino_loss, majority, patch_targets, sigmoid_loss
+from lab.pretrain.labels import CATEGORIES, COLOURS
+from lab.pretrain.objectives import (
+    PooledHeads,
+    caption_targets,
+    cell_fractions,
+    dino_loss,
+    grid_pool_tokens,
+    majority,
+    patch_targets,
+    pooled_losses,
+    sigmoid_loss,
+)
 from lab.pretrain.text import SPECIALS, WordTokenizer, swap_sides
 
 
@@ -86,6 +97,55 @@ def test_patch_targets_take_each_patch_majority_and_mean_log_depth():
     assert t["colour"].tolist() == [[0, 0, 0, 5]]
     assert t["log_depth"][0].tolist() == pytest.approx([0.0, 0.0, 2.0, 0.0])
     assert majority(torch.tensor([[[1, 1], [2, 0]]]), 2, 3).tolist() == [[[1]]]
+
+
+def test_cell_fractions_and_pooling_match_navfoms_grid():
+    from lab.navfom.vision import VisionEncoder
+
+    labels = torch.zeros(1, 16, dtype=torch.long)  # a 4 x 4 patch grid
+    labels[0, 0] = 2  # top-left cell: one of four patches
+    labels[0, 10] = labels[0, 11] = labels[0, 15] = 1  # bottom-right cell: three of four
+    frac = cell_fractions(labels, 3, side=4, grid=2)
+    assert frac.shape == (1, 4, 3)
+    assert frac[0, 0].tolist() == [0.75, 0.0, 0.25]
+    assert frac[0, 3].tolist() == [0.25, 0.75, 0.0]
+    assert frac[0, 1].tolist() == [1.0, 0.0, 0.0]
+    tokens = torch.arange(16 * 2, dtype=torch.float32).view(1, 16, 2)
+    maps = tokens.transpose(1, 2).reshape(1, 2, 4, 4)
+    assert torch.equal(grid_pool_tokens(tokens, 4, 2), VisionEncoder.grid_pool(maps, 2))
+
+
+def test_pooled_losses_reward_heads_that_name_the_cells_objects():
+    side, dim = 4, len(CATEGORIES) + len(COLOURS)
+    category = torch.zeros(2, side * side, dtype=torch.long)
+    category[0, :] = 3  # view 0: category 3 everywhere; view 1: structure only
+    colour = torch.zeros_like(category)
+    colour[0, :] = 2
+    target = {"category": category, "colour": colour}
+    heads = PooledHeads(dim)
+    with torch.no_grad():  # a token that one-hot encodes category 3 and colour 2 (patch tokens of view 0)
+        for lin in (heads.present, heads.category, heads.colour):
+            lin.weight.zero_()
+            lin.bias.zero_()
+        heads.present.bias.fill_(-20.0)
+        heads.present.weight[2, 2] = 40.0  # category 3 is class index 2 among the object classes
+        heads.category.weight[2, 2] = 40.0
+        heads.colour.weight[1, len(CATEGORIES) + 1] = 40.0
+    patches = torch.zeros(2, side * side, dim)
+    patches[0, :, 2] = 1.0
+    patches[0, :, len(CATEGORIES) + 1] = 1.0
+    good = pooled_losses(heads, patches, target, grids=[1, 2], object_weight=5.0)
+    assert set(good) == {"present", "category", "colour"}
+    assert all(float(v.detach()) < 1e-6 for v in good.values())
+    # the same heads on tokens that carry nothing: presence at chance is worse, the main-class losses are log K
+    blank = pooled_losses(heads, torch.zeros_like(patches), target, grids=[1, 2], object_weight=5.0)
+    assert float(blank["category"]) == pytest.approx(math.log(len(CATEGORIES)), rel=1e-5)
+    assert float(blank["colour"]) == pytest.approx(math.log(len(COLOURS)), rel=1e-5)
+    # structure-only views count in presence (all negative) but not in the main-class terms
+    only_structure = {"category": category[1:], "colour": colour[1:]}
+    empty = pooled_losses(heads, patches[1:], only_structure, grids=[2])
+    assert float(empty["category"]) == 0.0 and float(empty["colour"]) == 0.0
+    assert float(empty["present"]) < 1e-6
 
 
 def test_dino_loss_by_hand():

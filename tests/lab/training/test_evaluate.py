@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import pytest
@@ -104,3 +105,27 @@ def test_shipped_evaluations_are_held_out_from_every_collection_file(name):
     assert len(train) == 10090
     episodes = max([cfg.episodes, *(t.episodes or 0 for t in cfg.tasks)])
     assert not train & {episode_seed(cfg.seed, i) for i in range(episodes)}
+
+
+def test_protocol_columns_are_means_with_intervals_and_dashes_where_a_task_lacks_them():
+    from lab.training.evaluate import _cell_text, _row
+
+    rows = [
+        {"outcome": "success", "metrics": {"spl": 0.8, "ndtw": 0.9, "collided": 0.0, "collisions": 0.0}},
+        {"outcome": "success", "metrics": {"spl": 0.6, "ndtw": 0.7, "collided": 1.0, "collisions": 2.0}},
+        {"outcome": "stopped_outside", "metrics": {"spl": 0.0, "ndtw": 0.5, "collided": 0.0, "collisions": 0.0}},
+        {"outcome": "timeout", "metrics": {"ndtw": 0.3, "collided": 0.0, "collisions": 0.0}},
+    ]
+    row = _row("vln", "expert", "1 cam", rows, ["sr", "spl", "ndtw", "tr", "cr"])
+    assert row["sr"] == pytest.approx(0.5) and row["spl"] == pytest.approx(0.35)
+    assert row["ndtw"] == pytest.approx(0.6) and row["cr"] == pytest.approx(0.25)
+    assert row["sr_lo95"] == pytest.approx(0.150, abs=1e-3) and row["sr_hi95"] == pytest.approx(0.850, abs=1e-3)
+    assert 0.3 <= row["ndtw_lo95"] < 0.6 < row["ndtw_hi95"] <= 0.9  # a bootstrap inside the values' range
+    assert math.isnan(row["tr"])  # no tracking_rate in VLN rows
+    assert row["collisions"] == pytest.approx(0.5) and row["outcomes"] == {
+        "success": 2,
+        "stopped_outside": 1,
+        "timeout": 1,
+    }
+    assert _cell_text(row, "sr") == "50 % [15, 85]" and _cell_text(row, "tr") == "-"
+    assert _cell_text(row, "spl") == "0.35" and _cell_text(None, "sr") == "-"
