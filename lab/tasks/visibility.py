@@ -22,7 +22,6 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
 import pybullet as p
@@ -184,9 +183,12 @@ def _box_blocks(eye: np.ndarray, pts: np.ndarray, obj: SceneObject) -> np.ndarra
     return (lo <= hi) & (hi > 0.0) & (lo < 1.0 - 1e-6)
 
 
-@cache
 def _has_collision(client: int, body_id: int) -> bool:
-    """Whether ``body_id`` has a collision shape, i.e. whether PyBullet rays can hit it at all."""
+    """Whether ``body_id`` has a collision shape, i.e. whether PyBullet rays can hit it at all.
+
+    Not cached: PyBullet reuses client and body ids from one episode's world to the next in a process, so a
+    cache keyed by them would answer from whatever world a pool worker built before (results would depend on
+    the executor's job order)."""
     return bool(p.getCollisionShapeData(body_id, -1, physicsClientId=client))
 
 
