@@ -52,10 +52,12 @@ dinov2:
   weight_decay: 0.04
   betas: [0.9, 0.98]
   grad_clip: 3.0
-  objectives: [dense, dino]
+  objectives: [dense, pooled, dino]
   category_weight: 1.0
   colour_weight: 1.0
   depth_weight: 1.0
+  pooled_weight: 1.0
+  pooled_grids: [1, 2]        # the whole view and NavFoM's coarse 2 x 2 grid
   dino_weight: 1.0
   object_weight: 5.0          # object patches vs structure (~95 % of patches) in the category / colour CE
   prototypes: 256

@@ -17,7 +17,7 @@ from pydantic import Field, field_validator, model_validator
 from lab.config.strict import Strict
 
 Kind = Literal["apartment", "studio", "district", "road"]
-Objective = Literal["dense", "dino"]
+Objective = Literal["dense", "pooled", "dino"]
 Unit = Annotated[float, Field(ge=0, le=1)]
 Positive = Annotated[float, Field(gt=0, le=100)]
 
@@ -176,13 +176,17 @@ class Dinov2Section(_Optim):
       category cross-entropy (``1 + len(CATEGORIES)`` classes, structure = 0), colour cross-entropy
       (``1 + len(COLOURS)`` classes, none = 0), each the majority label of the patch's pixels, and an L1 loss on
       the patch's mean log-depth.
+    - ``pooled``: linear heads on the patch tokens average-pooled over each grid of ``pooled_grids`` (what the
+      policy reads): which categories are in each cell, and the category and colour of most of its object
+      patches.
     - ``dino``: DINO self-distillation of the CLS token: student and EMA teacher see two augmented views; the
       teacher's output is centred (EMA centre) and sharpened (``teacher_temp``), the student's is cross-entropy
       to the other view's teacher output through a small projection head onto ``prototypes``.
 
     Attributes:
-        objectives: which of ``dense`` / ``dino``.
-        category_weight / colour_weight / depth_weight / dino_weight: loss weights.
+        objectives: which of ``dense`` / ``pooled`` / ``dino``.
+        category_weight / colour_weight / depth_weight / pooled_weight / dino_weight: loss weights.
+        pooled_grids: grid sides of the ``pooled`` heads (1: the whole view; 2: NavFoM's coarse grid).
         object_weight: weight of a patch whose category / colour target is an object rather than structure in
             those cross-entropies (structure is ~95 % of the patches: with 1 the category head learns
             "structure everywhere" first).
@@ -202,10 +206,12 @@ class Dinov2Section(_Optim):
     batch_size: int = Field(32, ge=2, le=4096)
     weight_decay: float = Field(0.04, ge=0, le=10.0)
     grad_clip: float = Field(3.0, gt=0, le=1e6)
-    objectives: list[Objective] = Field(default_factory=lambda: ["dense", "dino"], min_length=1)
+    objectives: list[Objective] = Field(default_factory=lambda: ["dense", "pooled", "dino"], min_length=1)
     category_weight: float = Field(1.0, ge=0, le=1e3)
     colour_weight: float = Field(1.0, ge=0, le=1e3)
     depth_weight: float = Field(1.0, ge=0, le=1e3)
+    pooled_weight: float = Field(1.0, ge=0, le=1e3)
+    pooled_grids: list[Annotated[int, Field(ge=1, le=64)]] = Field(default_factory=lambda: [1, 2], min_length=1)
     dino_weight: float = Field(1.0, ge=0, le=1e3)
     object_weight: float = Field(5.0, gt=0, le=1e3)
     prototypes: int = Field(256, ge=2, le=65536)

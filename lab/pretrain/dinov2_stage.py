@@ -1,6 +1,6 @@
 """The DINOv2 stage of tower pretraining: the DINOv2-shaped tower with its configured objectives (dense heads on
-the simulator's labels, DINO self-distillation against an EMA teacher); the loop, checkpoints and export are
-``lab.pretrain.train``'s."""
+the simulator's labels, pooled heads on grid-pooled tokens, DINO self-distillation against an EMA teacher); the
+loop, checkpoints and export are ``lab.pretrain.train``'s."""
 
 from __future__ import annotations
 
@@ -15,13 +15,18 @@ from torch import nn
 
 from lab.pretrain.augment import crop_flip, draw, jitter, normalise, to_float
 from lab.pretrain.config import PretrainConfig
+from lab.pretrain.labels import CATEGORIES
 from lab.pretrain.objectives import (
     DenseHeads,
     DinoHead,
+    PooledHeads,
+    cell_fractions,
     dense_losses,
     dino_loss,
     entropies,
+    grid_pool_tokens,
     patch_targets,
+    pooled_losses,
 )
 from lab.pretrain.train import (
     IMAGENET_MEAN,
@@ -37,7 +42,8 @@ from lab.pretrain.train import (
 
 
 class DinoStudent(nn.Module):
-    """The DINOv2 stage's trained modules: the tower, the dense heads and the DINO head (each when used)."""
+    """The DINOv2 stage's trained modules: the tower, the dense and pooled heads and the DINO head (each when
+    used)."""
 
     def __init__(self, cfg: PretrainConfig) -> None:
         from transformers import Dinov2Config, Dinov2Model
@@ -47,6 +53,7 @@ class DinoStudent(nn.Module):
         self.tower = Dinov2Model(Dinov2Config(**sec.tower))
         dim = self.tower.config.hidden_size
         self.dense = DenseHeads(dim) if "dense" in sec.objectives else None
+        self.pooled = PooledHeads(dim) if "pooled" in sec.objectives else None
         self.head = (
             DinoHead(dim, sec.head_hidden, sec.head_bottleneck, sec.prototypes) if "dino" in sec.objectives else None
         )
@@ -96,6 +103,26 @@ def _dense_loss(student: DinoStudent, tokens, targets: list[dict], sec: Any, tot
     return total
 
 
+def _pooled_loss(student: DinoStudent, tokens, targets: list[dict], sec: Any, total, res: dict) -> torch.Tensor:
+    """``total`` plus the weighted pooled-head losses of both views' grid-pooled patch tokens (parts into
+    ``res``)."""
+    target = {k: torch.cat([t[k] for t in targets]) for k in ("category", "colour")}
+    parts = pooled_losses(student.pooled, tokens[:, 1:], target, sec.pooled_grids, sec.object_weight)
+    res.update({f"pooled_{k}": v for k, v in parts.items()})
+    return total + sec.pooled_weight * sum(parts.values())
+
+
+def _pooled_scores(student: DinoStudent, tokens, held_t: dict, who: str) -> dict[str, float]:
+    """Held-out accuracy of the pooled main-category head on NavFoM's coarse 2 x 2 cells that hold objects."""
+    patches = tokens[:, 1:]
+    side = math.isqrt(patches.shape[1])
+    cells = grid_pool_tokens(patches, side, 2)
+    frac = cell_fractions(held_t["category"], len(CATEGORIES) + 1, side, 2)[..., 1:]
+    rows = frac.sum(-1) > 0
+    pred = student.pooled.category(cells[rows]).argmax(-1)
+    return {f"{who}_pooled_category_acc": float((pred == frac[rows].argmax(-1)).float().mean())}
+
+
 def _dino_loss(state: DinoState, tokens, pixels, views: int, n: int, sec: Any, total, res: dict) -> torch.Tensor:
     """``total`` plus the weighted DINO loss of the student's class tokens against the EMA teacher's (each view
     against the other); updates the teacher centre; entropies go into ``res``."""
@@ -133,8 +160,10 @@ def dinov2_stage(cfg: PretrainConfig, out: Path) -> Stage:
     state = DinoState(cfg)
     student, teacher = state.student, state.teacher
     dense, dino = "dense" in sec.objectives, "dino" in sec.objectives
+    pooled = "pooled" in sec.objectives
+    maps = dense or pooled  # both read the simulator's label maps, cropped with the views
     patch = int(student.tower.config.patch_size)
-    keys = ("rgb", "category", "colour", "depth") if dense else ("rgb",)
+    keys = ("rgb", "category", "colour", "depth") if maps else ("rgb",)
     train = load_split(cfg, out, "train", keys)
     held = load_split(cfg, out, "eval", ("rgb", "category", "colour", "depth"), limit=cfg.eval_views)
     rgb = train["rgb"]
@@ -143,13 +172,15 @@ def dinov2_stage(cfg: PretrainConfig, out: Path) -> Stage:
     def loss(step: int) -> dict[str, torch.Tensor | float]:
         rng = batch_rng(cfg.seed, "dinov2", step)
         idx = draw_indices(rng, len(rgb), sec.batch_size)
-        xs, targets = _augmented_views(rng, train, idx, views, dense, sec, patch)
+        xs, targets = _augmented_views(rng, train, idx, views, maps, sec, patch)
         pixels = normalise(torch.cat(xs), IMAGENET_MEAN, IMAGENET_STD)
         tokens = student.tower(pixel_values=pixels).last_hidden_state
         res: dict[str, torch.Tensor | float] = {}
         total = tokens.new_zeros(())
         if dense:
             total = _dense_loss(student, tokens, targets, sec, total, res)
+        if pooled:
+            total = _pooled_loss(student, tokens, targets, sec, total, res)
         if dino:
             total = _dino_loss(state, tokens, pixels, views, len(idx), sec, total, res)
         res["loss"] = total
@@ -183,6 +214,8 @@ def dinov2_stage(cfg: PretrainConfig, out: Path) -> Stage:
             tokens = torch.cat(toks)
             if dense:
                 res.update(_dense_scores(student, tokens, held_t, objects, sec, who))
+            if pooled:
+                res.update(_pooled_scores(student, tokens, held_t, who))
             if who == "teacher":
                 out_t = teacher["head"](tokens[:, 0])
                 per, marginal = entropies(out_t, state.center, sec.teacher_temp)

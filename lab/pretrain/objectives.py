@@ -12,6 +12,12 @@ Dense: linear heads on the DINOv2 patch tokens predict each patch's majority cat
 cross-entropy between the student's softmax (``student_temp``) and the centred, sharpened teacher softmax
 (``teacher_temp``) of the other view, through an MLP -> L2-normalised bottleneck -> weight-normalised prototype
 head.
+
+Pooled: what the policy reads is the patch tokens *average-pooled* over a coarse grid (2 x 2 for history frames),
+and there an object of a few patches is diluted by the structure around it. Linear heads on the grid-pooled patch
+tokens (each grid of ``pooled_grids``, 1 = the whole view) predict which categories are in each cell (binary
+cross-entropy, positives up-weighted by ``object_weight``) and the category and colour covering most of the
+cell's object patches (cross-entropy over the object classes, cells with objects only).
 """
 
 from __future__ import annotations
@@ -134,6 +140,61 @@ def dense_losses(
         out[key] = (ce * w).sum() / w.sum()
     out["depth"] = fn.l1_loss(pred["log_depth"], target["log_depth"])
     return out
+
+
+# --- pooled heads -------------------------------------------------------------------------------------------------
+
+
+def cell_fractions(labels: torch.Tensor, classes: int, side: int, grid: int) -> torch.Tensor:
+    """``(B, N)`` per-patch labels on a ``side x side`` patch grid -> ``(B, grid * grid, classes)``: the share of
+    each cell's patches with each label (cells as :func:`lab.navfom.vision.VisionEncoder.grid_pool` makes them)."""
+    onehot = fn.one_hot(labels.view(-1, side, side), classes).permute(0, 3, 1, 2).float()
+    return fn.adaptive_avg_pool2d(onehot, grid).flatten(2).transpose(1, 2)
+
+
+def grid_pool_tokens(patches: torch.Tensor, side: int, grid: int) -> torch.Tensor:
+    """``(B, side * side, D)`` patch tokens -> ``(B, grid * grid, D)`` cell means (row-major, as NavFoM pools)."""
+    b, _, d = patches.shape
+    maps = patches.transpose(1, 2).reshape(b, d, side, side)
+    return fn.adaptive_avg_pool2d(maps, grid).flatten(2).transpose(1, 2)
+
+
+class PooledHeads(nn.Module):
+    """Linear heads on grid-pooled patch tokens: category presence, main object category and main colour."""
+
+    def __init__(self, dim: int) -> None:
+        super().__init__()
+        self.present = nn.Linear(dim, len(CATEGORIES))
+        self.category = nn.Linear(dim, len(CATEGORIES))
+        self.colour = nn.Linear(dim, len(COLOURS))
+
+
+def pooled_losses(
+    heads: PooledHeads,
+    patches: torch.Tensor,
+    target: dict[str, torch.Tensor],
+    grids: Sequence[int],
+    object_weight: float = 1.0,
+) -> dict[str, torch.Tensor]:
+    """Mean over ``grids`` of the pooled heads' losses (module docstring) on ``(B, N, D)`` patch tokens against
+    :func:`patch_targets`' per-patch ``category`` / ``colour``: keys ``present``, ``category``, ``colour``."""
+    side = math.isqrt(patches.shape[1])
+    sums: dict[str, torch.Tensor] = {}
+    for grid in grids:
+        tokens = grid_pool_tokens(patches, side, grid)
+        cat = cell_fractions(target["category"], len(CATEGORIES) + 1, side, grid)[..., 1:]
+        col = cell_fractions(target["colour"], len(COLOURS) + 1, side, grid)[..., 1:]
+        present = (cat > 0).float()
+        weight = torch.where(present > 0, object_weight, 1.0)
+        parts = {"present": fn.binary_cross_entropy_with_logits(heads.present(tokens), present, weight=weight)}
+        has = cat.sum(-1) > 0
+        for key, head, frac in (("category", heads.category, cat), ("colour", heads.colour, col)):
+            rows = has & (frac.sum(-1) > 0)
+            logits = head(tokens)[rows]
+            parts[key] = fn.cross_entropy(logits, frac[rows].argmax(-1)) if len(logits) else logits.sum() * 0.0
+        for key, value in parts.items():
+            sums[key] = sums.get(key, 0.0) + value / len(grids)
+    return sums
 
 
 # --- DINO ---------------------------------------------------------------------------------------------------------

@@ -134,9 +134,10 @@ def test_pooled_losses_reward_heads_that_name_the_cells_objects():
     patches = torch.zeros(2, side * side, dim)
     patches[0, :, 2] = 1.0
     patches[0, :, len(CATEGORIES) + 1] = 1.0
+    heads.requires_grad_(False)  # scores only: no graph
     good = pooled_losses(heads, patches, target, grids=[1, 2], object_weight=5.0)
     assert set(good) == {"present", "category", "colour"}
-    assert all(float(v.detach()) < 1e-6 for v in good.values())
+    assert all(float(v) < 1e-6 for v in good.values())
     # the same heads on tokens that carry nothing: presence at chance is worse, the main-class losses are log K
     blank = pooled_losses(heads, torch.zeros_like(patches), target, grids=[1, 2], object_weight=5.0)
     assert float(blank["category"]) == pytest.approx(math.log(len(CATEGORIES)), rel=1e-5)
