@@ -9,6 +9,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
+from lab import recipe as recipe_cli
 from lab.config import ConfigError, load_experiment, load_raw
 from lab.config import doc as config_doc
 from lab.config.loader import clip, clip_path
@@ -53,6 +54,7 @@ def _parser() -> argparse.ArgumentParser:
     collect_cli.add_parser(sub)
     train_cli.add_parser(sub)
     pretrain_cli.add_parser(sub)
+    recipe_cli.add_parser(sub)
     train_cli.add_eval_parser(sub)
     sweep_cli.add_parser(sub)
     report_cli.add_parsers(sub)

@@ -17,8 +17,10 @@ from lab.config.loader import ConfigError, clip_path, load_raw, read_yaml_mappin
 
 
 def file_kind(raw: dict[str, Any]) -> str:
-    """``study``, ``sweep``, ``collection``, ``evaluation``, ``training``, ``pretraining``, ``protocol cases`` or
-    ``experiment``."""
+    """``study``, ``sweep``, ``collection``, ``evaluation``, ``training``, ``pretraining``, ``protocol cases``,
+    ``recipe`` or ``experiment``."""
+    if "stages" in raw:
+        return "recipe"
     if "cases" in raw and "kind" in raw:
         return "protocol cases"
     if "study" in raw:
@@ -63,6 +65,11 @@ def validate_file(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
         p = load_pretrain_config(path, overrides)
         views = (p.corpus.train_shards + p.corpus.eval_shards) * len(p.corpus.kinds) * p.corpus.scenes_per_kind
         return f"{path}: ok (pretraining: {views * p.corpus.views} views, {p.siglip.steps} + {p.dinov2.steps} steps)"
+    if kind == "recipe":
+        from lab.recipe import load_recipe
+
+        recipe, _ = load_recipe(path, overrides)
+        return f"{path}: ok (recipe: {len(recipe.stages)} stages)"
     if kind == "protocol cases":
         from scenes.protocol.cases import load_cases
 

@@ -136,9 +136,16 @@ def test_every_shipped_file_validates():
             assert validate_file(f), f
         if kind == "experiment":
             assert load_experiment(f).episodes >= 1, f
-    assert {"experiment", "collection", "training", "evaluation", "study", "pretraining", "protocol cases"} <= set(
-        kinds
-    )
+    assert {
+        "experiment",
+        "collection",
+        "training",
+        "evaluation",
+        "study",
+        "pretraining",
+        "protocol cases",
+        "recipe",
+    } <= set(kinds)
     assert len(kinds["experiment"]) >= 20 and len(kinds["training"]) >= 10
 
 
