@@ -3,7 +3,9 @@
 ``navfom-tiny`` is the tiny NavFoM trained on CPU from lab demonstrations (``experiments/navfom_tiny``:
 ``collect.yaml`` -> ``train.yaml``, then DAgger rounds ``collect_daggerN.yaml`` -> ``train_daggerN.yaml``:
 the shipped stage 1g is round 6's, ``train_dagger6.yaml``); its files live in
-``lab/navfom/checkpoints/navfom-tiny``.
+``lab/navfom/checkpoints/navfom-tiny``. ``navfom-tiny-towers`` is the same model trained on the vision towers
+pretrained on lab renders (``lab/navfom/towers``) by ``experiments/navfom_tiny/recipe_towers.yaml`` (its stage
+1c, ``train_towers_dagger2.yaml``), in ``lab/navfom/checkpoints/navfom-tiny-towers``.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from functools import lru_cache
 from pathlib import Path
 
 CHECKPOINTS = Path(__file__).resolve().parent / "checkpoints"
-SHIPPED = ("navfom-tiny",)
+SHIPPED = ("navfom-tiny", "navfom-tiny-towers")
 # Vision towers pretrained on lab renders (`navlab pretrain experiments/pretrain/lab_towers.yaml`): transformers
 # `save_pretrained` directories that `dinov2_path` / `siglip_path` name like real DINOv2 / SigLIP weights.
 TOWERS = Path(__file__).resolve().parent / "towers"

@@ -34,6 +34,16 @@ def test_shipped_towers_load_with_transformers_own_classes():
     assert resolve_tower("lab-dinov2") == str(TOWERS / "dinov2")
 
 
+def test_the_shipped_lab_tower_checkpoint_carries_the_shipped_towers():
+    from lab.navfom.shipped import resolve_checkpoint
+
+    model = NavFoM.from_pretrained(resolve_checkpoint("navfom-tiny-towers"))
+    lab = NavFoM.from_preset("tiny", dinov2_path="lab-dinov2", siglip_path="lab-siglip")
+    random = NavFoM.from_pretrained(resolve_checkpoint("navfom-tiny"))
+    assert model.vision.encoder_fingerprint() == lab.vision.encoder_fingerprint()
+    assert random.vision.encoder_fingerprint() != lab.vision.encoder_fingerprint()
+
+
 def test_the_feature_cache_fingerprint_follows_the_tower_weights():
     random = NavFoM.from_preset("tiny").vision.encoder_fingerprint()
     lab = NavFoM.from_preset("tiny", dinov2_path="lab-dinov2", siglip_path="lab-siglip").vision.encoder_fingerprint()
