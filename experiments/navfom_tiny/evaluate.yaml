@@ -13,7 +13,7 @@ quick_episodes: 2
 out: runs/eval
 collections: [collect.yaml, collect_dagger.yaml, collect_dagger2.yaml, collect_dagger3.yaml, collect_dagger4.yaml,
   collect_dagger5.yaml, collect_dagger6.yaml, collect_towers_dagger.yaml,
-  collect_towers_dagger2.yaml]
+  collect_towers_dagger2.yaml, collect_towers_dagger3.yaml]
 data: [data/navfom_tiny, data/navfom_tiny_dagger, data/navfom_tiny_dagger2, data/navfom_tiny_dagger3, data/navfom_tiny_dagger4, data/navfom_tiny_dagger5, data/navfom_tiny_dagger6]
 policies:
   navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}

@@ -10,8 +10,8 @@ quick_episodes: 2
 out: runs/eval
 collections: [collect.yaml, collect_dagger.yaml, collect_dagger2.yaml, collect_dagger3.yaml, collect_dagger4.yaml,
   collect_dagger5.yaml, collect_dagger6.yaml, collect_towers_dagger.yaml,
-  collect_towers_dagger2.yaml]
-data: [data/navfom_tiny, data/navfom_tiny_towers_dagger, data/navfom_tiny_towers_dagger2]
+  collect_towers_dagger2.yaml, collect_towers_dagger3.yaml]
+data: [data/navfom_tiny, data/navfom_tiny_towers_dagger, data/navfom_tiny_towers_dagger2, data/navfom_tiny_towers_dagger3]
 policies:
   navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}
   lab-towers stage1: {type: navfom, checkpoint: runs/train/navfom_tiny_towers/model, threads: 1}

@@ -20,7 +20,7 @@ class ModelSection(_Section):
     Attributes:
         preset: architecture of a fresh model (``tiny`` on CPU; ``paper`` with local ``*_path`` weights).
         init_seed: weight-initialisation seed of a fresh model (also fixes the frozen random towers of ``tiny``).
-        checkpoint: start from this NavFoM checkpoint directory instead (fine-tuning).
+        checkpoint: start from this NavFoM checkpoint directory or shipped name instead (fine-tuning).
         overrides: top-level NavFoMConfig fields replacing the preset's (e.g. ``llm_path``).
     """
 

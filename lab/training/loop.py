@@ -98,9 +98,10 @@ def _barrier(world: int) -> None:
 def build_model(cfg: TrainConfig):
     """The model to train: a checkpoint, or a fresh preset with the run's token budget."""
     from lab.navfom.model import NavFoM
+    from lab.navfom.shipped import resolve_checkpoint
 
     if cfg.model.checkpoint:
-        model = NavFoM.from_pretrained(cfg.model.checkpoint)
+        model = NavFoM.from_pretrained(resolve_checkpoint(cfg.model.checkpoint))  # a directory or a shipped name
     else:
         model = NavFoM.from_preset(cfg.model.preset, seed=cfg.model.init_seed, **cfg.model.overrides)
     model.config = model.config.model_copy(update={"budget": cfg.budget})

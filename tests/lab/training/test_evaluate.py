@@ -101,8 +101,8 @@ def test_shipped_evaluations_are_held_out_from_every_collection_file(name):
     files = sorted(p.name for p in root.glob("collect*.yaml") if p.name != "collect_dagger7.yaml")  # 7: side branch
     assert sorted(cfg.collections) == files
     train = collection_seeds([base / c for c in cfg.collections])
-    # every episode of the 9 collections, distinct: 3650 + 700 + 660 + 660 + 3 x 1080 + 2 x 1180 (lab-tower rounds)
-    assert len(train) == 11270
+    # every episode of the 10 collections, distinct: 3650 + 700 + 660 + 660 + 3 x 1080 + 3 x 1180 (lab-tower rounds)
+    assert len(train) == 12450
     episodes = max([cfg.episodes, *(t.episodes or 0 for t in cfg.tasks)])
     assert not train & {episode_seed(cfg.seed, i) for i in range(episodes)}
 
