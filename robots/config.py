@@ -44,5 +44,15 @@ class ProfiledSection(Section):
     @classmethod
     def _apply_profile(cls, raw: object) -> object:
         if isinstance(raw, dict) and raw.get("profile") in cls.PROFILES:
-            return {**cls.PROFILES[raw["profile"]], **raw}
+            return _fill(cls.PROFILES[raw["profile"]], raw)
         return raw
+
+
+def _fill(profile: dict[str, Any], raw: dict[str, Any]) -> dict[str, Any]:
+    """``raw`` with the keys it leaves out taken from ``profile``, one subsection deep (a file that sets
+    ``multibody.kp`` keeps the profile's other ``multibody`` keys)."""
+    out = {**profile, **raw}
+    for key, value in profile.items():
+        if isinstance(value, dict) and isinstance(raw.get(key), dict):
+            out[key] = {**value, **raw[key]}
+    return out

@@ -62,7 +62,7 @@ factors:                  # name -> path(s), levels from nominal outwards, unit;
     path: robot.multibody.friction
     levels: [0.8, 0.6, 0.4, 0.3]
     unit: Coulomb coefficient
-    bodies: [quadruped_multibody]
+    bodies: [quadruped_multibody, quadruped_a1]
   odometry:
     path: [perturb.odometry.xy_per_m, perturb.odometry.yaw_per_m]
     levels: [0.0, 0.01, 0.02, 0.05, 0.1]
@@ -93,6 +93,10 @@ bodies:
     overrides: {robot: {type: wheeled, profile: turtlebot3_burger}, estimation: {mode: estimator}}
   quadruped_multibody:    # about 1x real time: full size only
     overrides: {robot: {type: quadruped, fidelity: multibody}}
+    factors:
+      mass: {path: robot.multibody.mass_scale, levels: [1.0, 1.25, 1.5, 2.0]}
+  quadruped_a1:           # hardware profile: the multibody A1 with Unitree's motor curve; IMU, odometry, localisation
+    overrides: {robot: {type: quadruped, profile: a1}, estimation: {mode: estimator}}
     factors:
       mass: {path: robot.multibody.mass_scale, levels: [1.0, 1.25, 1.5, 2.0]}
 quick:                    # --quick: 2 episodes, 3 levels per factor, short episodes, no multibody quadruped

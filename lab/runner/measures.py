@@ -131,6 +131,13 @@ def task_figures(ep: EpisodeView) -> dict[str, float]:
     return ep.task.episode_metrics(np.asarray(ep.log.t), ep.executed, ep.plans, ep.log.plan_t)
 
 
+@register_measure("actuators")
+def actuator_figures(ep: EpisodeView) -> dict[str, float]:
+    """The body's own actuator figures where it has them (the A1's share of ticks at its motor envelope)."""
+    figures = getattr(ep.robot, "actuator_metrics", None)
+    return figures() if figures is not None else {}
+
+
 def episode_metrics(ep: EpisodeView) -> dict[str, float]:
     """Every registered measure's figures, in registration order."""
     out: dict[str, float] = {}

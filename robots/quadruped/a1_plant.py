@@ -56,6 +56,7 @@ class A1Plant:
     v_joints: np.ndarray
     actuator_of_leg: np.ndarray
     total_mass: float
+    effort_limit: np.ndarray  # [N m] the URDF's effort limit of each joint, LEG_JOINTS order
 
 
 def build_a1(cfg: QuadrupedMultibodyConfig) -> A1Plant:
@@ -109,7 +110,8 @@ def build_a1(cfg: QuadrupedMultibodyConfig) -> A1Plant:
             scaled = SpatialInertia(m.get_mass() * cfg.mass_scale, m.get_com(), m.get_unit_inertia())
             body.SetSpatialInertiaInBodyFrame(context, scaled)
 
-    names = [plant.get_joint_actuator(i).joint().name() for i in plant.GetJointActuatorIndices(model)]
+    actuators = {plant.get_joint_actuator(i).joint().name(): i for i in plant.GetJointActuatorIndices(model)}
+    names = list(actuators)
     joints = [plant.GetJointByName(n, model) for n in LEG_JOINTS]
     nu = plant.num_actuators()
     desired = plant.get_desired_state_input_port(model)
@@ -131,4 +133,5 @@ def build_a1(cfg: QuadrupedMultibodyConfig) -> A1Plant:
         v_joints=np.array([j.velocity_start() for j in joints]),
         actuator_of_leg=np.array([names.index(n) for n in LEG_JOINTS]),
         total_mass=float(plant.CalcTotalMass(context)),
+        effort_limit=np.array([plant.get_joint_actuator(actuators[n]).effort_limit() for n in LEG_JOINTS]),
     )

@@ -2,13 +2,22 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, ClassVar, Literal
 
 from pydantic import Field, model_validator
 
 from lab.config.fields import NonNegFloat, bounded
 from lab.config.strict import Section
-from robots.config import CameraConfig, LimitsConfig
+from robots.config import CameraConfig, LimitsConfig, ProfiledSection
+
+# Unitree A1 joint motors: 33.5 N m peak torque and 21 rad/s top joint speed (Unitree's published A1 specification,
+# the figures Isaac Lab's A1 asset feeds its DC-motor actuator model). As there, the torque available falls
+# linearly with speed in the driving direction (a DC motor's curve through both figures) and the plant's URDF
+# effort limits (20 N m hip, 55 N m thigh and calf) still cap it.
+PROFILES: dict[str, dict[str, Any]] = {
+    "ideal": {},
+    "a1": {"fidelity": "multibody", "multibody": {"motor_stall_torque": 33.5, "motor_no_load_speed": 21.0}},
+}
 
 
 class QuadrupedMultibodyConfig(Section):
@@ -33,9 +42,21 @@ class QuadrupedMultibodyConfig(Section):
         (2.0, 1.5), description="rate limit on the commanded forward, lateral velocity [m/s^2]"
     )
     cmd_yaw_acc: bounded(0, 50, open_lo=True) = Field(4.0, description="rate limit on the commanded yaw rate [rad/s^2]")
+    motor_stall_torque: bounded(0.0, 200.0, open_lo=True) | None = Field(
+        None, description="joint motors' torque at standstill [N m] (null: the URDF effort limits alone)"
+    )
+    motor_no_load_speed: bounded(0.1, 200.0) | None = Field(
+        None, description="joint speed where the driving torque reaches zero [rad/s] (with motor_stall_torque)"
+    )
+
+    @model_validator(mode="after")
+    def _motor(self) -> QuadrupedMultibodyConfig:
+        if (self.motor_stall_torque is None) != (self.motor_no_load_speed is None):
+            raise ValueError("motor_stall_torque and motor_no_load_speed go together (both set or both null)")
+        return self
 
 
-class QuadrupedRobotConfig(Section):
+class QuadrupedRobotConfig(ProfiledSection):
     """A legged body driven through a body-twist interface (``robots.quadruped``).
 
     ``template`` is a reduced-order Drake LeafSystem (planar body with first-order velocity response,
@@ -44,7 +65,11 @@ class QuadrupedRobotConfig(Section):
     ``robots.quadruped.locomotion`` (settings in the ``multibody`` subsection).
     """
 
+    PROFILES: ClassVar[dict[str, dict[str, Any]]] = PROFILES
     type: Literal["quadruped"] = "quadruped"
+    profile: Literal["ideal", "a1"] = Field(
+        "ideal", description="named platform: ideal (URDF limits only) or a1 (multibody, Unitree's motor curve)"
+    )
     fidelity: Literal["template", "multibody"] = "template"
     # Defaults fitted to the multibody A1's gait-averaged step responses (`navlab bench template-fit`).
     tau_v: bounded(0.005, 2.0) = Field(0.075, description="velocity response time constant [s]")

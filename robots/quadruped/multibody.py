@@ -21,6 +21,7 @@ from robots.quadruped.config import QuadrupedRobotConfig
 from robots.quadruped.leg_kinematics import standing_joint_angles
 from robots.quadruped.locomotion import TrotController
 from robots.quadruped.mirror import A1Mirror
+from robots.quadruped.motors import limit_feedforward
 from robots.quadruped.robot import RADIUS, checked_twist, declared_limits, default_rig
 from robots.rigs import rig_from_config
 
@@ -122,6 +123,8 @@ class MultibodyQuadruped(Embodiment):
         self._z0 = 0.0  # [m] floor height (the reset pose's z)
         self._n0 = 0  # plant steps taken by the settling before the reset's t = 0
         self._fall: tuple[Outcome, str] | None = None
+        self._motor_ticks = 0  # controller ticks since reset, and those where a joint hit the motor envelope
+        self._motor_saturated = 0
         self.reset(Pose())
 
     # -- Embodiment protocol
@@ -149,6 +152,7 @@ class MultibodyQuadruped(Embodiment):
         self._place(pose.x, pose.y, pose.yaw, float(q[6]), q[self.a1.q_joints])
         self._n0 = settle
         self._steps, self._t_goal, self._fall = 0, 0.0, None
+        self._motor_ticks = self._motor_saturated = 0
         self._sync()
 
     def apply(self, command: Command) -> None:
@@ -207,6 +211,13 @@ class MultibodyQuadruped(Embodiment):
         return self._fall
 
     # -- extras
+    def actuator_metrics(self) -> dict[str, float]:
+        """``motor_saturation``: share of controller ticks since reset at which a joint's torque hit the motors'
+        torque-speed envelope (only with ``multibody.motor_stall_torque`` set)."""
+        if self.cfg.multibody.motor_stall_torque is None:
+            return {}
+        return {"motor_saturation": self._motor_saturated / max(self._motor_ticks, 1)}
+
     def base_height(self) -> float:
         """Height [m] of the trunk origin above the world's z = 0 now."""
         return float(self.plant.GetPositions(self.a1.context)[6]) + self._z0
@@ -247,6 +258,17 @@ class MultibodyQuadruped(Embodiment):
             self._check_fall(float(x[6]), rot)
         q = x[a1.q_joints].reshape(4, 3)
         q_des, v_des, tau = self.controller.update(rot, x[nq + 3 : nq + 6], x[nq : nq + 3], q)
+        mb = self.cfg.multibody
+        if mb.motor_stall_torque is not None:
+            # The drive delivers what its speed allows: the PD's torque at this tick's state plus the
+            # feedforward, moved into the envelope through the feedforward (the PD itself stays implicit).
+            v = x[nq + a1.v_joints].reshape(4, 3)
+            pd = mb.kp * (q_des - q) + mb.kd * (v_des - v)
+            tau, saturated = limit_feedforward(
+                pd, tau, v, mb.motor_stall_torque, mb.motor_no_load_speed, a1.effort_limit.reshape(4, 3)
+            )
+            self._motor_ticks += 1
+            self._motor_saturated += int(saturated.any())
         order = a1.actuator_of_leg
         d = np.empty(24)
         d[order] = q_des.ravel()

@@ -58,3 +58,16 @@ def test_a_rosbag_becomes_a_dataset_with_future_odometry_labels(bag: Path, tmp_p
     assert steps[0]["instruction"] == "go to the plant" and len(steps[0]["images"]) == 1
     assert main(["collect", str(bag), "--rosbag", "--out", str(out), "--camera-topic", "/nope"]) == 2
     assert "/nope" in capsys.readouterr().err
+
+
+def test_an_imported_rosbag_trains_one_step(bag: Path, tmp_path: Path) -> None:
+    from lab.cli import main
+    from lab.training.config import TrainConfig
+    from lab.training.loop import train
+
+    out = tmp_path / "ds"
+    assert main(["collect", str(bag), "--rosbag", "--out", str(out)]) == 0
+    cfg = TrainConfig(data=[str(out)], out=str(tmp_path / "run"), steps=1, batch_size=4, warmup_steps=1, threads=1)
+    summary = train(cfg.model_copy(update=dict(val_every=1000, ckpt_every=1000, val_fraction=0.0)), quiet=True)
+    assert summary["steps"] == 1 and np.isfinite(summary["nav_loss"]) and summary["nav_loss"] > 0
+    assert (tmp_path / "run" / "model" / "model.safetensors").is_file()

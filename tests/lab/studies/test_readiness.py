@@ -95,7 +95,7 @@ def test_shipped_study_files_validate_in_every_cell(tmp_path):
     for quick in (False, True):
         ready = load_study(root / "sim2real_readiness.yaml", quick)
         specs = cell_specs(ready)
-        assert len({s.body for s in specs}) == (6 if quick else 7)
+        assert len({s.body for s in specs}) == (6 if quick else 8)
         for i, s in enumerate(specs):
             cell_config(ready["base"], Cell(i, s.overrides, s.body))
         ce = load_study(root / "cross_embodiment.yaml", quick)

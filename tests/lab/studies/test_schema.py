@@ -17,6 +17,7 @@ pytestmark = pytest.mark.episodes  # runs whole episodes, sweeps or studies
 STUDIES = Path(__file__).resolve().parents[3] / "experiments" / "studies"
 CE = STUDIES / "cross_embodiment.yaml"
 READY = STUDIES / "sim2real_readiness.yaml"
+NAVFOM = STUDIES / "readiness_navfom.yaml"
 
 
 def _shipped(name: Path) -> dict:
@@ -52,12 +53,18 @@ def test_shipped_studies_validate_with_their_cell_counts():
     assert validate_study(CE, quick=True) == f"{CE}: ok (cross_embodiment --quick: 4 bodies, 4 cells, 4 episodes)"
     # full: wheeled 1 nominal + 27 levels (8 factors), quadruped 28, uav 31 (+ wind), multibody 31 (+ friction),
     # the Crazyflie and the PX4 quad-X 31 each (their control rates: 3 levels beyond nominal) and the TurtleBot3
-    # 28; 20 episodes each
-    assert validate_study(READY) == f"{READY}: ok (readiness: 7 bodies, 10 factors, 208 cells, 4160 episodes)"
+    # 28, the A1 profile 31 like the multibody one; 20 episodes each
+    assert validate_study(READY) == f"{READY}: ok (readiness: 8 bodies, 10 factors, 239 cells, 4780 episodes)"
     # quick: 3 levels a factor (2 non-nominal), no multibody: 17 + 17 + 19 + 19 + 19 + 17 cells, 2 episodes each
     assert (
         validate_study(READY, quick=True)
         == f"{READY}: ok (readiness --quick: 6 bodies, 9 factors, 108 cells, 216 episodes)"
+    )
+    # NavFoM's study: 3 bodies x (1 nominal + 24 levels of 7 factors), 30 episodes; quick 3 x 15 cells of 10
+    assert validate_study(NAVFOM) == f"{NAVFOM}: ok (readiness: 3 bodies, 7 factors, 75 cells, 2250 episodes)"
+    assert (
+        validate_study(NAVFOM, quick=True)
+        == f"{NAVFOM}: ok (readiness --quick: 3 bodies, 7 factors, 45 cells, 450 episodes)"
     )
     assert validate_study(READY, ["run_bodies=[uav]"], quick=True).endswith(
         "(readiness --quick: 1 bodies, 9 factors, 19 cells, 38 episodes)"
