@@ -88,6 +88,12 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--towers", default=None, help="`bench probe`: tower directory (default: the shipped ones)")
     bench.add_argument("--out", default=None, help="`bench probe`: write probe.json and probe.md here")
     bench.add_argument(
+        "--grid",
+        type=_positive_int,
+        default=None,
+        help="`bench probe`: pool the tower features to GRID x GRID (default: NavFoM's coarse 2 x 2)",
+    )
+    bench.add_argument(
         "--robot", choices=["uav", "wheeled", "quadruped", "car"], default="uav", help="body of `bench track`"
     )
     bench.add_argument(
@@ -168,7 +174,7 @@ def _bench_command(args: argparse.Namespace) -> int:
         from lab.bench import probe as bench_probe
 
         kwargs = {"corpus": args.corpus} if args.corpus else {}
-        bench_probe.main(towers=args.towers, out=args.out, **kwargs)
+        bench_probe.main(towers=args.towers, out=args.out, grid=args.grid, **kwargs)
         return 0
     if args.name == "ros":
         from lab.bench import ros as bench_ros

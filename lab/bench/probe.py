@@ -149,6 +149,7 @@ def main(
     cache: str | Path = DEFAULT_CACHE,
     seed: int = 0,
     threads: int | None = 1,
+    grid: int | None = None,
     **fit_kwargs: Any,
 ) -> dict[str, Any]:
     """Print the probe table; write ``probe.json`` and ``probe.md`` into ``out`` when given; return the result
@@ -161,6 +162,8 @@ def main(
         out: directory for ``probe.json`` and ``probe.md``.
         max_train / max_eval: views drawn (seeded) from the train / eval shards.
         threads: torch threads for features and probes (``lab.pretrain.probe.torch_threads``; None: leave).
+        grid: probe the towers' features pooled to ``grid x grid`` instead of NavFoM's coarse 2 x 2 (4: a
+            pooling of the 8 x 8 fine tokens NavFoM reads for the current frame).
         fit_kwargs: :func:`lab.pretrain.probe.fit_probe` settings (``weight_decays``, ``max_iter``).
     """
     from rich import box
@@ -187,11 +190,12 @@ def main(
         log(f"no pretrained towers in {towers} (dinov2/, siglip/): random towers only")
     elif not has_text_tower(towers / "siglip_text"):
         log(f"no text tower in {towers / 'siglip_text'}: no retrieval for the pretrained towers")
-    result = evaluate(train, held_out, towers, seed=seed, threads=threads, log=log, **fit_kwargs)
-    result.update(corpus=str(root), towers=str(towers), probe_corpus=rendered)
+    result = evaluate(train, held_out, towers, seed=seed, threads=threads, log=log, grid=grid, **fit_kwargs)
+    result.update(corpus=str(root), towers=str(towers), probe_corpus=rendered, grid=grid)
     result["rows"] = rows(result)
     result["seconds"]["total"] = time.perf_counter() - t0
-    title = f"Linear probes on NavFoM's coarse tower features ({len(train)} train / {len(held_out)} held-out views)"
+    which = "coarse tower features" if grid is None else f"tower features pooled to {grid} x {grid}"
+    title = f"Linear probes on NavFoM's {which} ({len(train)} train / {len(held_out)} held-out views)"
     table = Table(title=title, box=box.SIMPLE_HEAD, padding=(0, 0, 0, 1), pad_edge=False)
     table.add_column("task", no_wrap=True)
     for _, head, _ in COLUMNS:

@@ -22,6 +22,7 @@ from lab import policies, tasks
 from lab.config.fields import MAX_VOXELS, NonNegFloat, PositiveFloat, Seed, bounded, tagged
 from lab.config.strict import Section
 from lab.estimation.config import EstimationConfig
+from lab.ros.config import RosConfig
 
 SceneConfig = tagged(*scenes.SCENES.configs(), default=scenes.SCENES.default)
 RobotConfig = tagged(*robots.ROBOTS.configs(), default=robots.ROBOTS.default)
@@ -177,6 +178,7 @@ class ExperimentConfig(Section):
     output: OutputConfig = Field(default_factory=OutputConfig)
     perturb: PerturbationConfig = Field(default_factory=PerturbationConfig)
     estimation: EstimationConfig = Field(default_factory=EstimationConfig)
+    ros: RosConfig = Field(default_factory=RosConfig)
     metrics: MetricsConfig = Field(default_factory=MetricsConfig)
 
     @model_validator(mode="after")

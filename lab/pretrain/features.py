@@ -50,19 +50,28 @@ def build_vision(config: NavFoMConfig, seed: int = INIT_SEED) -> VisionEncoder:
         return VisionEncoder(config, out_dim=8).eval()
 
 
-def coarse_features(encoder: VisionEncoder, images: np.ndarray, batch_size: int = 64, log: Log = _quiet) -> np.ndarray:
+def coarse_features(
+    encoder: VisionEncoder, images: np.ndarray, batch_size: int = 64, log: Log = _quiet, grid: int | None = None
+) -> np.ndarray:
     """The coarse pooled features NavFoM caches for uint8 ``(N, H, W, 3)`` images: float32 ``(N, coarse_grid**2,
-    C_dino + C_siglip)``."""
+    C_dino + C_siglip)``; with ``grid``, the tower features grid-average-pooled to ``grid x grid`` instead
+    (``grid <= fine_grid`` is a linear function of the fine tokens NavFoM reads for a current frame)."""
+    if grid is not None and not 0 < grid <= encoder.config.patch_grid:
+        raise ValueError(f"grid must be 1-{encoder.config.patch_grid} (the towers' patch grid), got {grid}")
     out = []
     with torch.no_grad():
         for start in range(0, len(images), batch_size):
-            _, coarse = encoder.pooled_features(np.ascontiguousarray(images[start : start + batch_size]))
-            out.append(coarse.float().cpu().numpy())
+            batch = np.ascontiguousarray(images[start : start + batch_size])
+            if grid is None:
+                _, pooled = encoder.pooled_features(batch)
+            else:
+                pooled = encoder.grid_pool(encoder.features(batch), grid)
+            out.append(pooled.float().cpu().numpy())
             done = min(start + batch_size, len(images))
             if done == len(images) or (done // batch_size) % 8 == 0:
                 log(f"  features {done}/{len(images)}")
     if not out:
-        tokens, dim = encoder.config.coarse_grid**2, encoder.feat_dim
+        tokens, dim = (grid or encoder.config.coarse_grid) ** 2, encoder.feat_dim
         return np.zeros((0, tokens, dim), np.float32)
     return np.concatenate(out)
 
@@ -79,13 +88,18 @@ def split_towers(coarse: np.ndarray, dino_dim: int) -> dict[Tower, np.ndarray]:
 
 
 def tower_feature_sets(
-    encoder_config: NavFoMConfig | VisionEncoder, images: np.ndarray, batch_size: int = 64, log: Log = _quiet
+    encoder_config: NavFoMConfig | VisionEncoder,
+    images: np.ndarray,
+    batch_size: int = 64,
+    log: Log = _quiet,
+    grid: int | None = None,
 ) -> dict[Tower, np.ndarray]:
-    """Probe features of every tower set from one pass through the towers (:func:`split_towers`)."""
+    """Probe features of every tower set from one pass through the towers (:func:`split_towers`; ``grid``: see
+    :func:`coarse_features`)."""
     from lab.navfom.vision import VisionEncoder
 
     encoder = encoder_config if isinstance(encoder_config, VisionEncoder) else build_vision(encoder_config)
-    coarse = coarse_features(encoder, images, batch_size, log)
+    coarse = coarse_features(encoder, images, batch_size, log, grid)
     return split_towers(coarse, encoder.dino.config.hidden_size)
 
 

@@ -343,12 +343,14 @@ def evaluate(
     seed: int = 0,
     threads: int | None = 1,
     log: Log = _quiet,
+    grid: int | None = None,
     **fit_kwargs: Any,
 ) -> dict[str, Any]:
     """Probe random towers and, when ``towers`` holds them, pretrained ones on the same views; caption retrieval
     with ``retrieval`` or the text tower of ``text_dir`` (default ``towers/siglip_text``). ``fit_kwargs`` go to
     :func:`fit_probe` (``weight_decays``, ``max_iter``, ...); ``threads``: torch threads while it runs
-    (:func:`torch_threads`).
+    (:func:`torch_threads`); ``grid``: probe a ``grid x grid`` pooling of the towers' patch features instead of
+    the coarse grid (:func:`lab.pretrain.features.coarse_features`).
 
     Returns:
         ``{"n_train", "n_eval", "random": run_probes(...), "pretrained": run_probes(...) | None,
@@ -365,8 +367,8 @@ def evaluate(
             t0 = time.perf_counter()
             log(f"{name} towers: features of {len(train)} train + {len(held_out)} eval views")
             encoder = build_vision(tiny_config(root))
-            f_tr = tower_feature_sets(encoder, train.rgb, batch_size, log)
-            f_ev = tower_feature_sets(encoder, held_out.rgb, batch_size, log)
+            f_tr = tower_feature_sets(encoder, train.rgb, batch_size, log, grid)
+            f_ev = tower_feature_sets(encoder, held_out.rgb, batch_size, log, grid)
             del encoder
             t1 = time.perf_counter()
             log(f"{name} towers: probes")

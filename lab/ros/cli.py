@@ -20,7 +20,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     sim.add_argument("--episodes", type=int, default=None, help="episodes to run (default: the file's)")
     sim.add_argument("--out", default=None, help="root of run directories (default: output.dir)")
     sim.add_argument("--realtime", action="store_true", help="run on the wall clock; plans take over as they arrive")
-    sim.add_argument("--namespace", default="", help="ROS namespace of every topic (e.g. robot1: /robot1/odom)")
+    sim.add_argument(
+        "--namespace",
+        default=None,
+        help="ROS namespace of every topic (e.g. robot1: /robot1/odom; default ros.namespace)",
+    )
     sim.add_argument("--cmd-vel-in", action="store_true", help="with --realtime: the body obeys /cmd_vel")
     add_override_arg(sim, "robot.mass=8")
     sim.set_defaults(func=_sim)
@@ -28,8 +32,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     pol.add_argument("file", help="experiment YAML (its policy and robot sections)")
     add_override_arg(pol, "policy.checkpoint=navfom-tiny")
     pol.add_argument("--cmd-vel", action="store_true", help="also time each plan and publish /cmd_vel (Twist)")
-    pol.add_argument("--cmd-rate", type=float, default=50.0, help="cmd_vel rate [Hz] (default 50)")
-    pol.add_argument("--namespace", default="", help="ROS namespace of every topic (the robot's)")
+    pol.add_argument("--cmd-rate", type=float, default=None, help="cmd_vel rate [Hz] (default ros.cmd_rate_hz, 50)")
+    pol.add_argument("--namespace", default=None, help="ROS namespace of every topic (default ros.namespace)")
     pol.set_defaults(func=_policy)
 
 
@@ -42,11 +46,20 @@ def _context():
     return rclpy, SingleThreadedExecutor()
 
 
+def _node(rclpy, name: str, args: argparse.Namespace):
+    """The node ``name`` with the experiment's ``ros:`` section applied (namespace, topic remapping)."""
+    from lab.config import load_experiment
+
+    ros = load_experiment(args.file, list(args.overrides)).ros
+    namespace = args.namespace if args.namespace is not None else ros.namespace
+    return rclpy.create_node(name, namespace=namespace, cli_args=ros.node_args()), ros
+
+
 def _sim(args: argparse.Namespace) -> int:
     from lab.ros.sim import RosSim
 
     rclpy, executor = _context()
-    node = rclpy.create_node("navlab_sim", namespace=args.namespace)
+    node, _ = _node(rclpy, "navlab_sim", args)
     executor.add_node(node)
     sim = RosSim(args.file, node, lambda timeout: executor.spin_once(timeout_sec=timeout), list(args.overrides))
     try:
@@ -65,10 +78,11 @@ def _policy(args: argparse.Namespace) -> int:
     from lab.ros.policy_node import RosPolicy
 
     rclpy, executor = _context()
-    node = rclpy.create_node("navlab_policy", namespace=args.namespace)
+    node, ros = _node(rclpy, "navlab_policy", args)
     executor.add_node(node)
+    rate = args.cmd_rate if args.cmd_rate is not None else ros.cmd_rate_hz
     planner = RosPolicy.from_experiment(
-        args.file, node, overrides=list(args.overrides), cmd_vel=args.cmd_vel, cmd_rate_hz=args.cmd_rate
+        args.file, node, overrides=list(args.overrides), cmd_vel=args.cmd_vel, cmd_rate_hz=rate
     )
     print(f"planning for {len(planner.rig)} camera(s) on /plan (Ctrl-C stops)")
     try:

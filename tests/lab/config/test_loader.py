@@ -90,6 +90,7 @@ def test_resolved_config_round_trips_and_hash_is_stable(tmp_path):
     assert config_hash(load_experiment(path, ["seed=5"])) != config_hash(cfg)
     # output settings do not change which results a config owns
     assert config_hash(load_experiment(path, ["output.plot=false"])) == config_hash(cfg)
+    assert config_hash(load_experiment(path, ["ros.namespace=robot1"])) == config_hash(cfg)  # nor do topic names
     assert yaml.safe_load(again.read_text())["robot"]["type"] == "wheeled"
 
 

@@ -10,7 +10,7 @@ import pytest
 import torch
 
 from lab.pretrain.corpus import ShardSpec, shard_paths, write_shard
-from lab.pretrain.features import build_vision, tiny_config, tower_features
+from lab.pretrain.features import build_vision, tiny_config, tower_feature_sets, tower_features
 from lab.pretrain.labels import CATEGORIES
 from lab.pretrain.probe import TASKS, balanced_accuracy, evaluate, fit_probe, score, torch_threads
 from lab.pretrain.probe_views import load_views
@@ -44,6 +44,20 @@ def test_features_are_navfoms_coarse_grid_per_tower(corpus):
     assert np.array_equal(dino.reshape(3, 4, 64), both.reshape(3, 4, 128)[:, :, :64])
     assert np.array_equal(siglip.reshape(3, 4, 64), both.reshape(3, 4, 128)[:, :, 64:])
     assert np.array_equal(tower_features(cfg, views.rgb[:3]), both)  # random towers are seeded
+
+
+def test_a_finer_grid_pools_the_same_patches(corpus):
+    views = load_views(shard_paths(corpus, "eval"))
+    enc = build_vision(tiny_config())
+    fine, coarse = enc.pooled_features(views.rgb[:3])
+    four = tower_feature_sets(enc, views.rgb[:3], grid=4)["both"].reshape(3, 4, 4, 128)
+    # each coarse cell is the mean of its 2 x 2 block of 4 x 4 cells (16 x 16 patches: equal cells at every grid)
+    blocks = four.reshape(3, 2, 2, 2, 2, 128).mean(axis=(2, 4)).reshape(3, 4, 128)
+    assert np.allclose(blocks, coarse.numpy(), atol=1e-5)
+    eight = tower_feature_sets(enc, views.rgb[:3], grid=8)["both"]
+    assert np.allclose(eight, fine.reshape(3, -1).numpy(), atol=1e-5)  # grid 8: the current frame's fine tokens
+    with pytest.raises(ValueError, match="patch grid"):
+        tower_feature_sets(enc, views.rgb[:1], grid=17)
 
 
 def test_probe_pipeline_end_to_end_with_random_towers(corpus):
