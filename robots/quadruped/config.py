@@ -62,7 +62,8 @@ class QuadrupedRobotConfig(ProfiledSection):
     ``template`` is a reduced-order Drake LeafSystem (planar body with first-order velocity response,
     acceleration limits and gait-induced oscillation) whose defaults are fitted to step responses of
     ``multibody``: the Unitree A1 on Drake's MultibodyPlant walked by the trot controller of
-    ``robots.quadruped.locomotion`` (settings in the ``multibody`` subsection).
+    ``robots.quadruped.locomotion`` (settings in the ``multibody`` subsection). ``profile: a1`` is that A1 with
+    its joint motors' torque-speed line (``robots.quadruped.motors``); a profile fills the keys the file leaves out.
     """
 
     PROFILES: ClassVar[dict[str, dict[str, Any]]] = PROFILES

@@ -18,6 +18,7 @@ STUDIES = Path(__file__).resolve().parents[3] / "experiments" / "studies"
 CE = STUDIES / "cross_embodiment.yaml"
 READY = STUDIES / "sim2real_readiness.yaml"
 NAVFOM = STUDIES / "readiness_navfom.yaml"
+DRIVING = STUDIES / "readiness_driving.yaml"
 
 
 def _shipped(name: Path) -> dict:
@@ -65,6 +66,12 @@ def test_shipped_studies_validate_with_their_cell_counts():
     assert (
         validate_study(NAVFOM, quick=True)
         == f"{NAVFOM}: ok (readiness --quick: 3 bodies, 7 factors, 45 cells, 450 episodes)"
+    )
+    # the car's study: 2 bodies x (1 + 11 levels of 4 factors), 20 episodes; quick 2 x 9 cells of 4
+    assert validate_study(DRIVING) == f"{DRIVING}: ok (readiness: 2 bodies, 4 factors, 24 cells, 480 episodes)"
+    assert (
+        validate_study(DRIVING, quick=True)
+        == f"{DRIVING}: ok (readiness --quick: 2 bodies, 4 factors, 18 cells, 72 episodes)"
     )
     assert validate_study(READY, ["run_bodies=[uav]"], quick=True).endswith(
         "(readiness --quick: 1 bodies, 9 factors, 19 cells, 38 episodes)"
