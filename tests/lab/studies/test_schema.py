@@ -19,6 +19,7 @@ CE = STUDIES / "cross_embodiment.yaml"
 READY = STUDIES / "sim2real_readiness.yaml"
 NAVFOM = STUDIES / "readiness_navfom.yaml"
 DRIVING = STUDIES / "readiness_driving.yaml"
+CE_NAVFOM = STUDIES / "cross_embodiment_navfom.yaml"
 
 
 def _shipped(name: Path) -> dict:
@@ -73,6 +74,7 @@ def test_shipped_studies_validate_with_their_cell_counts():
         validate_study(DRIVING, quick=True)
         == f"{DRIVING}: ok (readiness --quick: 2 bodies, 4 factors, 18 cells, 72 episodes)"
     )
+    assert validate_study(CE_NAVFOM) == f"{CE_NAVFOM}: ok (cross_embodiment: 5 bodies, 5 cells, 5 episodes)"
     assert validate_study(READY, ["run_bodies=[uav]"], quick=True).endswith(
         "(readiness --quick: 1 bodies, 9 factors, 19 cells, 38 episodes)"
     )
