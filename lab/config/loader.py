@@ -299,9 +299,9 @@ def config_hash(cfg: ExperimentConfig) -> str:
     """A short stable hash of the resolved config, keying its results.
 
     Output settings, the episode count and the ROS topic names (``ros``) are left out: none changes what episode
-    ``i`` does, so asking for more episodes of the same experiment resumes it instead of starting over. Every ``checkpoint`` the
-    config names adds its content fingerprint: new weights under the same name are a new experiment; so does a
-    protocol scene's case file.
+    ``i`` does, so asking for more episodes of the same experiment resumes it instead of starting over. Every
+    ``checkpoint`` the config names adds its content fingerprint: new weights under the same name are a new
+    experiment; so does a protocol scene's case file.
     """
     data = cfg.model_dump(mode="json", exclude={"output", "episodes", "ros"})
     weights = _checkpoint_fingerprints(data)
