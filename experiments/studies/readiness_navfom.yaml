@@ -1,7 +1,7 @@
 # Sim-to-real readiness of the shipped NavFoM (navfom-tiny) on the task it was trained for: object goal in a
 # 6 x 5 m studio, one front camera (1.0 m, -10 deg pitch, 90 deg HFoV). Its own predictions drive each body:
 # the ideal wheeled base, the TurtleBot3 Burger profile reading its estimator, the quadruped template, and the
-# Crazyflie and PX4 profiles (full size, or --quick --set 'quick.run_bodies=[uav_crazyflie, uav_px4]').
+# A1, Crazyflie and PX4 profiles (full size, or --quick --set 'quick.run_bodies=[quadruped_a1]' and so on).
 # One factor at a time; the envelope is the largest level with SR >= 0.9 x the body's nominal SR and tracking
 # RMSE <= 0.10 m. NavFoM reads pixels, so image noise and camera error reach the policy itself here.
 # Scene seeds start at 0, disjoint from the training seeds (1000+). Run: navlab study FILE [--quick].
@@ -62,6 +62,12 @@ bodies:
     overrides: {robot: {type: quadruped, cameras: [{azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}]}}
     factors:
       mass: {path: robot.tau_v, levels: [0.075, 0.15, 0.3, 0.6], unit: "s (tau_v; template has no mass)"}
+  quadruped_a1:           # the multibody A1 with its motor curve, reading its estimator (1-2x real time)
+    overrides: {robot: {type: quadruped, profile: a1, cameras: [{azimuth_deg: 0, height: 1.0, pitch_deg: -10,
+                                                                hfov_deg: 90}]},
+                estimation: {mode: estimator}}
+    factors:
+      mass: {path: robot.multibody.mass_scale, levels: [1.0, 1.25, 1.5, 2.0]}
   uav_crazyflie:          # the UAV profiles with the training rig (the UAV's default camera); IMU + mocap
     overrides: {robot: {type: uav, profile: crazyflie}, controller: {type: se3}, estimation: {mode: estimator}}
   uav_px4:
