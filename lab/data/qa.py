@@ -12,8 +12,8 @@ Every word of every question and answer is in the tiny tokenizer's vocabulary
 lacks are renamed (``bookshelf`` -> "shelf", ``tv stand`` -> "tv") or, where no word fits (``armchair``,
 most landmarks), never asked about, though they still count as confusers of the categories they resemble.
 
-Scenes: indoor (furniture, rooms), outdoor (buildings, trees, the red tower), driving (other cars) get image
-QA; video QA needs rooms (indoor only). A scene without named objects gets none; every function returns ``[]``
+Scenes: indoor (furniture, rooms; the protocol's room too), outdoor (buildings, trees, the red tower), driving
+(other cars) get image QA; video QA needs rooms (indoor only). A scene without named objects gets none; every function returns ``[]``
 when nothing can be asked.
 """
 
@@ -110,9 +110,15 @@ def category_word(category: str) -> str | None:
     return name if all(w in _vocab() for w in words(name)) else None
 
 
+# Scene types asked about like another: the protocol's 5 x 5 m room is an indoor room with indoor furniture.
+QA_AS: dict[str, str] = {"protocol": "indoor"}
+
+
 def _scene_type(scene) -> str:
-    """The scene's config ``type`` ("indoor", "outdoor", "driving", "empty"; "" when it has no config)."""
-    return str(getattr(getattr(scene, "cfg", None), "type", ""))
+    """The scene's config ``type`` as QA treats it ("indoor", "outdoor", "driving", "empty"; the protocol room is
+    "indoor"; "" when it has no config)."""
+    kind = str(getattr(getattr(scene, "cfg", None), "type", ""))
+    return QA_AS.get(kind, kind)
 
 
 # -- image QA -----------------------------------------------------------------------------------------------

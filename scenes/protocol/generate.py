@@ -12,6 +12,10 @@ a living room's furniture, every piece reachable), then a task drawn with the la
 
 A drawn case is kept only when its task builds for the widest ground body (``BODY_RADIUS``), so every case runs
 on the wheeled robot and both quadrupeds. Everything follows from ``SEED``: rerunning writes the same files.
+
+Training cases: ``--seed S --count N`` draws N cases of each kind the same way from another seed (the
+multi-body recipe's demonstrations use ``TRAINING_SEED``), so a policy learns the protocol's kind of task without
+ever seeing the 110 test cases; their ids carry the seed (``vln-s31000-000``) and their header says what they are.
 """
 
 from __future__ import annotations
@@ -31,7 +35,8 @@ from scenes.indoor.placement import place_furniture
 from scenes.protocol.cases import KINDS, SHIPPED_DIR, Case, CaseFile, Kind, Obstacle, Person
 from scenes.protocol.config import ProtocolSceneConfig
 
-SEED = 20250
+SEED = 20250  # the shipped test cases
+TRAINING_SEED = 31000  # training cases of the multi-body recipe (python -m scenes.protocol.generate --seed 31000)
 COUNTS: dict[Kind, int] = {"vln": 50, "search": 30, "tracking": 30}  # the paper's real-world protocol
 ROOM = (5.0, 5.0)  # [m]
 PIECES = (4, 6)  # furniture per room, inclusive
@@ -210,11 +215,12 @@ def _builds(case: Case) -> bool:
         scene.close()
 
 
-def draw_case(kind: Kind, index: int) -> Case:
-    """Case ``index`` of ``kind``: the first draw (furniture, then the task) that builds (module docstring)."""
+def draw_case(kind: Kind, index: int, base_seed: int = SEED) -> Case:
+    """Case ``index`` of ``kind`` from ``base_seed``: the first draw (furniture, then the task) that builds (module
+    docstring)."""
+    cid = f"{kind}-{index:03d}" if base_seed == SEED else f"{kind}-s{base_seed}-{index:04d}"
     for attempt in range(TRIES):
-        rng = np.random.default_rng([SEED, KINDS.index(kind), index, attempt])
-        cid = f"{kind}-{index:03d}"
+        rng = np.random.default_rng([base_seed, KINDS.index(kind), index, attempt])
         seed = int(rng.integers(2**31))
         obstacles = _furnish(rng)
         if len(obstacles) < 3:
@@ -237,16 +243,29 @@ HEADER = """# The real-world test protocol's {kind} cases ({n}), in the paper's 
 """
 
 
-def write_cases(kind: Kind, out: Path, n: int | None = None) -> Path:
-    """Draw and write ``kind``'s case file to ``out/<kind>.yaml``; returns its path."""
+TRAINING_HEADER = """# Training cases of kind {kind} ({n}), drawn like the protocol's test cases but from seed {seed}: the same 5 x 5 m
+# room, furniture rules and task samplers, none of the 110 test cases. Drawn by
+#   python -m scenes.protocol.generate --seed {seed} --count {n} --kind {kind} --out DIR
+"""
+
+
+def write_cases(kind: Kind, out: Path, n: int | None = None, seed: int = SEED, progress: bool = False) -> Path:
+    """Draw and write ``kind``'s case file to ``out/<kind>.yaml`` (``n`` cases; default the protocol's count)
+    from ``seed``; returns its path."""
     n = COUNTS[kind] if n is None else n
-    cases = [draw_case(kind, i) for i in range(n)]
+    indices = range(n)
+    if progress:
+        from rich.progress import track
+
+        indices = track(indices, description=f"{kind} cases")
+    cases = [draw_case(kind, i, seed) for i in indices]
     data = {"kind": kind, "room": list(ROOM)}
     data["cases"] = [c.model_dump(mode="json", exclude_defaults=True) for c in CaseFile(kind=kind, cases=cases).cases]
     out.mkdir(parents=True, exist_ok=True)
     path = out / f"{kind}.yaml"
     body = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=120)
-    path.write_text(HEADER.format(kind=kind, n=n) + body)
+    header = HEADER.format(kind=kind, n=n) if seed == SEED else TRAINING_HEADER.format(kind=kind, n=n, seed=seed)
+    path.write_text(header + body)
     return path
 
 
@@ -254,9 +273,15 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="draw the protocol case files (deterministic)")
     ap.add_argument("--out", default=str(SHIPPED_DIR), help="directory of the case files")
     ap.add_argument("--kind", choices=KINDS, action="append", help="only these kinds (repeatable)")
+    ap.add_argument("--seed", type=int, default=SEED, help=f"draw from this seed (default {SEED}: the test cases)")
+    ap.add_argument("--count", type=int, default=None, help="cases per kind (default: the protocol's 50 / 30 / 30)")
     args = ap.parse_args(argv)
+    if args.seed != SEED and Path(args.out).resolve() == SHIPPED_DIR.resolve():
+        ap.error("--seed draws training cases: give them their own --out (the shipped test cases stay as drawn)")
+    if args.count is not None and not 1 <= args.count <= 100_000:
+        ap.error("--count must be 1-100000")
     for kind in args.kind or KINDS:
-        print(write_cases(kind, Path(args.out)))
+        print(write_cases(kind, Path(args.out), args.count, args.seed, progress=args.seed != SEED))
     return 0
 
 

@@ -36,6 +36,26 @@ def test_the_generator_redraws_the_shipped_cases(kind):
         assert draw_case(kind, i) == shipped[i]
 
 
+@pytest.mark.parametrize("kind", ["vln", "search", "tracking"])
+def test_training_cases_come_from_another_seed_and_share_no_room_with_the_test_cases(kind, tmp_path):
+    from scenes.protocol.generate import TRAINING_SEED, main
+
+    assert main(["--seed", str(TRAINING_SEED), "--count", "4", "--kind", kind, "--out", str(tmp_path)]) == 0
+    training = load_cases(str(tmp_path / f"{kind}.yaml")).cases
+    assert [c.id for c in training] == [f"{kind}-s{TRAINING_SEED}-{i:04d}" for i in range(4)]
+    test_rooms = {tuple(o.centre for o in c.obstacles) for c in load_cases(kind).cases}
+    assert not {tuple(o.centre for o in c.obstacles) for c in training} & test_rooms
+    assert training[2] == draw_case(kind, 2, TRAINING_SEED)  # deterministic, like the test cases
+
+
+def test_training_cases_never_overwrite_the_shipped_ones(capsys):
+    from scenes.protocol.generate import main
+
+    with pytest.raises(SystemExit):
+        main(["--seed", "5"])
+    assert "own --out" in capsys.readouterr().err
+
+
 def test_the_scene_holds_the_case_furniture_where_the_case_puts_it():
     cfg = ProtocolSceneConfig(cases="search")
     case = load_cases("search").cases[3]

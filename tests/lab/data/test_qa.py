@@ -154,6 +154,28 @@ def test_answers_are_true_of_the_rendered_image(indoor) -> None:
     assert asked >= 40
 
 
+def test_the_protocol_room_gets_image_qa_true_of_its_frames() -> None:
+    """The protocol's 5 x 5 m room is asked about like any indoor room, and its answers hold in the image."""
+    from scenes.protocol.config import ProtocolSceneConfig
+
+    room = scenes.make(ProtocolSceneConfig(cases="vln", case=4), 0)
+    try:
+        rng = np.random.default_rng(5)
+        byid = {o.body_id: o for o in room.objects}
+        pairs = [
+            (q, pose) for k, pose in enumerate(random_poses(room, rng, 30)) for q in image_qa(room, pose, RIG, k, rng)
+        ]
+        assert len(pairs) >= 10
+        for q, pose in pairs:
+            if q.question.startswith("what colo"):
+                ids = np.unique(segmentation(room, RIG.cameras[q.camera], pose))
+                objs = [byid[i] for i in ids if i in byid and byid[i].category in _group(category_of(q.question, 4))]
+                assert [o.color for o in objs] == [q.answer], q
+        assert video_qa(room, [pose for _, pose in pairs[:3]], [0, 1, 2], rng)[0].question == "which room was this?"
+    finally:
+        room.close()
+
+
 def test_yes_no_balanced(indoor) -> None:
     rng = np.random.default_rng(2)
     answers = [
