@@ -1,0 +1,13 @@
+# One NavFoM for every body (the multi-body co-training recipe), by one resumable command:
+#   navlab recipe experiments/navfom_multi/recipe.yaml            (rerun to resume; --status to see)
+# Stages: the multi-body demonstrations (collect.yaml; the navfom-tiny demonstrations come from
+# experiments/navfom_tiny/collect.yaml, which the recipe runs first so a fresh machine has them), stage 1
+# (train.yaml), the protocol table (evaluate.yaml). DAgger rounds follow once stage 1's table says which bodies
+# and tasks need them.
+name: navfom_multi
+out: runs/recipe
+stages:
+  - {name: tiny_demos, collect: ../navfom_tiny/collect.yaml}
+  - {name: demos, collect: collect.yaml}
+  - {name: stage1, train: train.yaml}
+  - {name: protocol, evaluate: evaluate.yaml}
