@@ -3,6 +3,8 @@
 # (the protocol's VLN, object search and tracking on wheeled, quadruped and UAV; highway driving), with the
 # paper's camera randomisation from the start: up to all 8 cameras a sample under a 1024-token BATS budget
 # (8 cameras: 520 current-frame tokens + 12 history frames; 4 cameras: 38; 1 camera: 191).
+# A step (64 samples, up to 8 cameras) measured 21 s on two cores shared with four other jobs: steps are sized
+# (1500, a checkpoint every 250) so the stage stays resumable and within a session once the cores are its own.
 #   navlab train experiments/navfom_multi/train.yaml     (resumable; the recipe runs it after its demos)
 name: navfom_multi
 data: [data/navfom_tiny, data/navfom_multi]
@@ -11,7 +13,7 @@ model:
   preset: tiny
   checkpoint: navfom-tiny-towers
 seed: 0
-steps: 3000
+steps: 1500
 batch_size: 64
 micro_batches: 4
 qa_fraction: 0.125
