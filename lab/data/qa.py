@@ -13,8 +13,8 @@ lacks are renamed (``bookshelf`` -> "shelf", ``tv stand`` -> "tv") or, where no 
 most landmarks), never asked about, though they still count as confusers of the categories they resemble.
 
 Scenes: indoor (furniture, rooms; the protocol's room too), outdoor (buildings, trees, the red tower), driving
-(other cars) get image QA; video QA needs rooms (indoor only). A scene without named objects gets none; every function returns ``[]``
-when nothing can be asked.
+(other cars) get image QA; video QA needs rooms (indoor only). A scene without named objects gets none; every
+function returns ``[]`` when nothing can be asked.
 """
 
 from __future__ import annotations

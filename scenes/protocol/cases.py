@@ -59,7 +59,7 @@ class Person(Strict):
 class Case(Strict):
     """One reproducible test case (module docstring). ``target`` and ``via`` index ``obstacles``."""
 
-    id: str = Field(..., pattern=r"^[a-z]+-([0-9]{3}|s[0-9]+-[0-9]{4})$")  # test: vln-007; training: vln-s31000-0007
+    id: str = Field(..., pattern=r"^[a-z]+-([0-9]{3}|s[0-9]+-[0-9]{4,})$")  # test: vln-007; training: vln-s31000-0007
     kind: Kind
     seed: Seed = 0
     instruction: str = Field(..., min_length=1, max_length=300)

@@ -15,7 +15,7 @@ on the wheeled robot and both quadrupeds. Everything follows from ``SEED``: reru
 
 Training cases: ``--seed S --count N`` draws N cases of each kind the same way from another seed (the
 multi-body recipe's demonstrations use ``TRAINING_SEED``), so a policy learns the protocol's kind of task without
-ever seeing the 110 test cases; their ids carry the seed (``vln-s31000-000``) and their header says what they are.
+ever seeing the 110 test cases; their ids carry the seed (``vln-s31000-0000``) and their header says what they are.
 """
 
 from __future__ import annotations
@@ -243,8 +243,8 @@ HEADER = """# The real-world test protocol's {kind} cases ({n}), in the paper's 
 """
 
 
-TRAINING_HEADER = """# Training cases of kind {kind} ({n}), drawn like the protocol's test cases but from seed {seed}: the same 5 x 5 m
-# room, furniture rules and task samplers, none of the 110 test cases. Drawn by
+TRAINING_HEADER = """# Training cases of kind {kind} ({n}), drawn like the test cases but from seed {seed}: the
+# same 5 x 5 m room, furniture rules and task samplers, none of the 110 test cases. Drawn by
 #   python -m scenes.protocol.generate --seed {seed} --count {n} --kind {kind} --out DIR
 """
 

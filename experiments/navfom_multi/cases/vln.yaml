@@ -1,5 +1,5 @@
-# Training cases of kind vln (300), drawn like the protocol's test cases but from seed 31000: the same 5 x 5 m
-# room, furniture rules and task samplers, none of the 110 test cases. Drawn by
+# Training cases of kind vln (300), drawn like the test cases but from seed 31000: the
+# same 5 x 5 m room, furniture rules and task samplers, none of the 110 test cases. Drawn by
 #   python -m scenes.protocol.generate --seed 31000 --count 300 --kind vln --out DIR
 kind: vln
 room: [5.0, 5.0]

@@ -62,7 +62,7 @@ def test_shipped_studies_validate_with_their_cell_counts():
         validate_study(READY, quick=True)
         == f"{READY}: ok (readiness --quick: 6 bodies, 9 factors, 108 cells, 216 episodes)"
     )
-    # NavFoM's study: 6 bodies x (1 nominal + 24 levels of 7 factors), 30 episodes; quick: the 3 ground bodies x 15 cells of 10
+    # NavFoM's study: 6 bodies x (1 nominal + 24 levels of 7 factors) x 30 episodes; quick: 3 ground bodies, 15 x 10
     assert validate_study(NAVFOM) == f"{NAVFOM}: ok (readiness: 6 bodies, 7 factors, 150 cells, 4500 episodes)"
     assert (
         validate_study(NAVFOM, quick=True)
