@@ -51,21 +51,17 @@ factors:
     path: [perturb.odometry.xy_per_m, perturb.odometry.yaw_per_m]
     levels: [0.0, 0.01, 0.02, 0.05, 0.1]
     unit: m/sqrt(m) and rad/sqrt(m)
-bodies:
+bodies:                   # &front: the one front camera navfom-tiny was trained with
   wheeled:
-    overrides: {robot: {type: wheeled, cameras: [{azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}]}}
+    overrides: {robot: {type: wheeled, cameras: &front [{azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}]}}
   wheeled_turtlebot3:
-    overrides: {robot: {type: wheeled, profile: turtlebot3_burger,
-                        cameras: [{azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}]},
-                estimation: {mode: estimator}}
+    overrides: {robot: {type: wheeled, profile: turtlebot3_burger, cameras: *front}, estimation: {mode: estimator}}
   quadruped:
-    overrides: {robot: {type: quadruped, cameras: [{azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}]}}
+    overrides: {robot: {type: quadruped, cameras: *front}}
     factors:
       mass: {path: robot.tau_v, levels: [0.075, 0.15, 0.3, 0.6], unit: "s (tau_v; template has no mass)"}
   quadruped_a1:           # the multibody A1 with its motor curve, reading its estimator (1-2x real time)
-    overrides: {robot: {type: quadruped, profile: a1, cameras: [{azimuth_deg: 0, height: 1.0, pitch_deg: -10,
-                                                                hfov_deg: 90}]},
-                estimation: {mode: estimator}}
+    overrides: {robot: {type: quadruped, profile: a1, cameras: *front}, estimation: {mode: estimator}}
     factors:
       mass: {path: robot.multibody.mass_scale, levels: [1.0, 1.25, 1.5, 2.0]}
   uav_crazyflie:          # the UAV profiles with the training rig (the UAV's default camera); IMU + mocap

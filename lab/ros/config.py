@@ -31,7 +31,7 @@ class RosConfig(Section):
     @field_validator("namespace")
     @classmethod
     def _namespace(cls, v: str) -> str:
-        if v and not TOPIC_NAME.match(v.lstrip("/")):
+        if v and not TOPIC_NAME.match(v):
             raise ValueError("namespace: letters, digits, _ and / only, not starting with a digit")
         return v
 

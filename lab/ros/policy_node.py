@@ -25,6 +25,7 @@ from lab.ros import messages
 from lab.types import Observation
 
 TWIST_CONTROLLERS = ("unicycle", "twist_tracker")  # controllers whose command is a TwistCommand (cmd_vel)
+COMPUTE_KEPT = 256  # planned stamps whose compute time is kept for lab.ros.bridge (it pops each one it reads)
 
 
 class RosPolicy:
@@ -115,8 +116,9 @@ class RosPolicy:
             return
         state = self._odom.pop(key)
         self._frames.pop(key)
-        for old in [k for k in self._odom if k < key]:  # odometry older than a planned step is never needed
-            del self._odom[old]
+        for pending in (self._odom, self._frames):  # older stamps than a planned step are never needed
+            for old in [k for k in pending if k < key]:
+                del pending[old]
         if self._closed:
             return
         if self._in_flight is not None and not self._in_flight.done():
@@ -150,6 +152,8 @@ class RosPolicy:
         t0 = time.perf_counter()
         plan = self.policy.act(obs)
         self.compute_ms[round(obs.t * messages.NANO)] = 1e3 * (time.perf_counter() - t0)
+        if len(self.compute_ms) > COMPUTE_KEPT:  # a standalone node has no bridge popping them: keep it bounded
+            del self.compute_ms[next(iter(self.compute_ms))]
         self.plan.publish(messages.path(plan.world(), state.t))
         self.plans += 1
         if self.tracker is not None:
