@@ -33,5 +33,9 @@ sources:
   - {name: uav_tracking, experiment: ../protocol/tracking_uav.yaml, episodes: 200, seed: 3008,
      overrides: [scene.cases=experiments/navfom_multi/cases/tracking.yaml]}
   - {name: car_highway, experiment: ../driving_highway.yaml, episodes: 100, seed: 3009, rig: {enabled: false}}
+  # the collection's 25 deg heading noise puts the car off the road within a second at highway speed (84 of the 100
+  # episodes above end off_road after 17 steps on average): the car's own, small noise keeps it on the road
+  - {name: car_highway_dart, experiment: ../driving_highway.yaml, episodes: 200, seed: 3010, rig: {enabled: false},
+     noise: {probability: 0.3, yaw_deg: 3, lateral: 0.3}}
 noise: {probability: 0.3, yaw_deg: 25, lateral: 0.3}
 qa: {image_per_episode: 4, video_per_episode: 1}

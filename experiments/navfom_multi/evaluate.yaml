@@ -8,7 +8,7 @@ episodes: 30
 quick_episodes: 2
 out: runs/eval
 metrics: [sr, spl, ndtw, tr, cr]
-collections: [collect.yaml]
+collections: [../navfom_tiny/collect.yaml, collect.yaml]
 policies:
   navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}
   navfom-multi stage1: {type: navfom, checkpoint: runs/train/navfom_multi/model, threads: 1}

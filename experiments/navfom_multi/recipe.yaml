@@ -2,12 +2,15 @@
 #   navlab recipe experiments/navfom_multi/recipe.yaml            (rerun to resume; --status to see)
 # Stages: the multi-body demonstrations (collect.yaml; the navfom-tiny demonstrations come from
 # experiments/navfom_tiny/collect.yaml, which the recipe runs first so a fresh machine has them), stage 1
-# (train.yaml), the protocol table (evaluate.yaml). DAgger rounds follow once stage 1's table says which bodies
-# and tasks need them.
+# (train.yaml), validation on the wheeled studio object goal beside navfom-tiny (validate.yaml, seed 11), highway
+# driving from the car's six cameras (evaluate_driving.yaml) and the protocol table (evaluate.yaml). DAgger rounds
+# follow once stage 1's tables say which bodies and tasks need them.
 name: navfom_multi
 out: runs/recipe
 stages:
   - {name: tiny_demos, collect: ../navfom_tiny/collect.yaml}
   - {name: demos, collect: collect.yaml}
   - {name: stage1, train: train.yaml}
+  - {name: validate, evaluate: validate.yaml}
+  - {name: driving, evaluate: evaluate_driving.yaml}
   - {name: protocol, evaluate: evaluate.yaml}

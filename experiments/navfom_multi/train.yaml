@@ -3,8 +3,8 @@
 # (the protocol's VLN, object search and tracking on wheeled, quadruped and UAV; highway driving), with the
 # paper's camera randomisation from the start: up to all 8 cameras a sample under a 1024-token BATS budget
 # (8 cameras: 520 current-frame tokens + 12 history frames; 4 cameras: 38; 1 camera: 191).
-# A step (64 samples, up to 8 cameras) measured 21 s on two cores shared with four other jobs: steps are sized
-# (1500, a checkpoint every 250) so the stage stays resumable and within a session once the cores are its own.
+# Measured on 2 free cores: the feature cache of the multi-body set (602 k images of 136 k steps, 12 GB) 25 min;
+# a step of 64 samples 3.4 s (19 samples/s): 800 steps are 46 min, a checkpoint every 200.
 #   navlab train experiments/navfom_multi/train.yaml     (resumable; the recipe runs it after its demos)
 name: navfom_multi
 data: [data/navfom_tiny, data/navfom_multi]
@@ -13,13 +13,13 @@ model:
   preset: tiny
   checkpoint: navfom-tiny-towers
 seed: 0
-steps: 1500
+steps: 800
 batch_size: 64
 micro_batches: 4
 qa_fraction: 0.125
 lr: 0.0005
 min_lr_ratio: 0.1
-warmup_steps: 100
+warmup_steps: 50
 weight_decay: 0.01
 grad_clip: 1.0
 budget: 1024
@@ -27,6 +27,6 @@ max_cameras: 8
 feature_cache: auto
 val_fraction: 0.03
 log_every: 10
-val_every: 500
-ckpt_every: 250
+val_every: 400
+ckpt_every: 200
 threads: 2

@@ -118,6 +118,8 @@ class SourceConfig(_Section):
         overrides: ``--set``-style ``path=value`` strings applied to the experiment.
         rig: this source's camera randomisation (null: the collection's ``rig``), e.g. front-camera-only
             episodes whose expert sees exactly what a one-camera policy will see.
+        noise: this source's plan noise (null: the collection's ``noise``), e.g. a car at highway speed, which a
+            25 deg heading offset puts off the road within a second.
     """
 
     name: str = Field(..., min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
@@ -126,6 +128,7 @@ class SourceConfig(_Section):
     seed: int = Field(1000, ge=0, le=2**32 - 1)
     overrides: list[str] = Field(default_factory=list)
     rig: RigRandomization | None = None
+    noise: PlanNoise | None = None
 
 
 class CollectConfig(_Section):

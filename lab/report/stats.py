@@ -40,9 +40,21 @@ NON_NEGATIVE = (0.0, math.inf)
 UNBOUNDED = (-math.inf, math.inf)
 
 # Metrics that are per-episode 0/1 indicators: their mean is a rate (lab.runner.episode, lab.tasks.*,
-# lab.metrics.driving: DAC, TTC and C are 0 or 1 per episode; NC can be 0.5, so it is a bounded score instead).
+# lab.metrics.driving: DAC, TTC and C are 0 or 1 per episode; NC can be 0.5, so it is a bounded score instead;
+# at_fault_collision: NC == 0, as lab.training.evaluate reads it).
 RATE_METRICS = frozenset(
-    {"success", "oracle_success", "collided", "stopped", "following_end", "goal_seen", "dac", "ttc", "comfort"}
+    {
+        "success",
+        "oracle_success",
+        "collided",
+        "stopped",
+        "following_end",
+        "goal_seen",
+        "dac",
+        "ttc",
+        "comfort",
+        "at_fault_collision",
+    }
 )
 
 # Declared [lo, hi] of each known metric (SI units, names as in lab.runner.episode); unknown metrics are

@@ -52,11 +52,12 @@ class EvalConfig(_Section):
             not appear in the evaluation; unlike ``data`` they need no collected data.
         policies: name -> policy section; a section of the experiment's own policy type is merged into the
             experiment's section (keeps e.g. the UAV expert's waypoint spacing).
-        rigs: name -> camera sections (``robot.cameras``).
+        rigs: name -> camera sections (``robot.cameras``); null: the body's own default rig (the car's six).
         tasks: the experiments.
         metrics: the table's columns per rig, each a mean with its 95 % interval (:data:`METRICS`): ``sr``
             success rate, ``spl``, ``ndtw`` (against the reference path), ``tr`` tracking rate (share of the
-            episode following), ``cr`` collision rate (share of episodes with a collision).
+            episode following), ``cr`` collision rate (share of episodes with a collision); driving: ``pdms``
+            (the PDM-style score) and ``afc`` at-fault collision rate (share of episodes whose NC is 0).
     """
 
     name: str = Field("eval", pattern=r"^[A-Za-z0-9_.-]+$")
@@ -67,9 +68,11 @@ class EvalConfig(_Section):
     data: list[str] = Field(default_factory=list)
     collections: list[str] = Field(default_factory=list)
     policies: dict[str, dict[str, Any]] = Field(..., min_length=1)
-    rigs: dict[str, list[dict[str, Any]]] = Field(..., min_length=1)
+    rigs: dict[str, list[dict[str, Any]] | None] = Field(..., min_length=1)
     tasks: list[EvalTask] = Field(..., min_length=1)
-    metrics: list[Literal["sr", "spl", "ndtw", "tr", "cr"]] = Field(default_factory=lambda: ["sr", "spl"], min_length=1)
+    metrics: list[Literal["sr", "spl", "ndtw", "tr", "cr", "pdms", "afc"]] = Field(
+        default_factory=lambda: ["sr", "spl"], min_length=1
+    )
 
 
 # column -> (the store's metric name, its interval, read from a results row; None where the row lacks it)
@@ -79,7 +82,16 @@ METRICS: dict[str, tuple[str, str, Callable[[dict[str, Any]], float | None]]] = 
     "ndtw": ("ndtw", "nDTW", lambda r: r["metrics"].get("ndtw")),
     "tr": ("tracking_rate", "TR", lambda r: r["metrics"].get("tracking_rate")),
     "cr": ("collided", "CR", lambda r: r["metrics"].get("collided")),
+    "pdms": ("pdms", "PDMS", lambda r: r["metrics"].get("pdms")),
+    "afc": ("at_fault_collision", "AFC", lambda r: _at_fault(r["metrics"])),
 }
+
+
+def _at_fault(metrics: dict[str, Any]) -> float | None:
+    """1 where a driving episode had an at-fault collision (its no-collision score NC is 0), else 0; None off the
+    road (no NC)."""
+    nc = metrics.get("nc")
+    return None if nc is None else float(nc == 0.0)
 
 
 def load_eval_config(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> tuple[EvalConfig, Path]:
@@ -103,8 +115,8 @@ def task_cells(cfg: EvalConfig, raw: dict[str, Any]) -> list:
     overrides = []
     for pol in cfg.policies.values():
         section = {**own, **pol} if pol.get("type", own.get("type")) == own.get("type") else dict(pol)
-        for cams in cfg.rigs.values():
-            overrides.append({"policy": section, "robot.cameras": cams})
+        for cams in cfg.rigs.values():  # null: keep the experiment's own cameras
+            overrides.append({"policy": section} if cams is None else {"policy": section, "robot.cameras": cams})
     return make_cells(overrides)
 
 

@@ -98,6 +98,20 @@ def test_a_source_rig_replaces_the_collection_rig(tmp_path):
     assert counts["many"] == {1, 2, 3}  # the collection's rig: 1 to 3 cameras
 
 
+def test_a_source_noise_replaces_the_collection_noise(tmp_path):
+    from lab.data.collect import plan_jobs
+    from lab.data.config import load_collect_config
+
+    sources = [
+        {"name": "car", "experiment": "flat.yaml", "episodes": 2, "seed": 1000, "noise": {"probability": 0.5}},
+        {"name": "rest", "experiment": "flat.yaml", "episodes": 2, "seed": 1001},
+    ]
+    cfg, base = load_collect_config(str(write_collection(tmp_path, sources=sources)))
+    noise = {job.source: job.plan_noise for job in plan_jobs(cfg, base, set())}
+    assert noise["car"].probability == 0.5 and noise["car"].yaw_deg == 25.0  # unset keys: PlanNoise's defaults
+    assert noise["rest"].probability == 0.3  # the collection's
+
+
 def test_perturbed_plan_starts_at_the_body_and_turns_by_the_offset():
     plan = np.zeros((8, 4))
     plan[:, 0] = 0.25 * np.arange(1, 9)

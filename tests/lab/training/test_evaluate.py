@@ -129,3 +129,42 @@ def test_protocol_columns_are_means_with_intervals_and_dashes_where_a_task_lacks
     }
     assert _cell_text(row, "sr") == "50 % [15, 85]" and _cell_text(row, "tr") == "-"
     assert _cell_text(row, "spl") == "0.35" and _cell_text(None, "sr") == "-"
+
+
+def test_driving_columns_are_the_pdms_and_the_at_fault_collision_rate():
+    from lab.training.evaluate import _cell_text, _row
+
+    rows = [
+        {"outcome": "success", "metrics": {"pdms": 0.9, "nc": 1.0}},
+        {"outcome": "collided", "metrics": {"pdms": 0.0, "nc": 0.0}},
+        {"outcome": "success", "metrics": {"pdms": 0.6, "nc": 0.5}},  # a static object only: not at fault
+        {"outcome": "success", "metrics": {"pdms": 0.75, "nc": 1.0}},
+    ]
+    row = _row("highway", "navfom", "six", rows, ["sr", "pdms", "afc"])
+    assert row["pdms"] == pytest.approx(0.5625) and row["afc"] == pytest.approx(0.25)
+    assert 0.0 <= row["pdms_lo95"] < 0.5625 < row["pdms_hi95"] <= 0.9
+    assert _cell_text(row, "afc") == "25 % [5, 70]"
+    assert math.isnan(_row("vln", "navfom", "1 cam", [{"outcome": "success", "metrics": {}}], ["afc"])["afc"])
+
+
+def test_a_null_rig_keeps_the_experiments_own_cameras():
+    cfg = EvalConfig(
+        policies={"expert": {"type": "expert"}},
+        rigs={"own": None, "front": [{"azimuth_deg": 0}]},
+        tasks=[{"name": "x", "experiment": "x.yaml"}],
+    )
+    cells = task_cells(cfg, {"policy": {"type": "expert"}})
+    assert "robot.cameras" not in cells[0].overrides and len(cells[1].overrides["robot.cameras"]) == 1
+
+
+@pytest.mark.parametrize("name", ["evaluate.yaml", "evaluate_driving.yaml", "validate.yaml"])
+def test_multi_body_evaluations_are_held_out_from_the_recipes_collection(name):
+    from lab.runner.episode import episode_seed
+    from lab.training.evaluate import load_eval_config
+
+    root = Path(__file__).resolve().parents[3] / "experiments" / "navfom_multi"
+    cfg, base = load_eval_config(root / name)
+    train = collection_seeds([base / c for c in cfg.collections])
+    assert len(train) == 3650 + 3100  # every source of both demonstration files, distinct seeds
+    episodes = max([cfg.episodes, *(t.episodes or 0 for t in cfg.tasks)])
+    assert not train & {episode_seed(cfg.seed, i) for i in range(episodes)}

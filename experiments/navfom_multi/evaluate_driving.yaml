@@ -1,0 +1,18 @@
+# Highway driving from the car's own six cameras with the multi-body checkpoint, NavFoM beside the expert:
+#   navlab evaluate experiments/navfom_multi/evaluate_driving.yaml          # writes runs/eval/navfom_multi_driving
+# Seed 7: the held-out check counts these scenes in both demonstration files (none; a test checks it).
+# Columns: PDMS (the PDM-style score) and AFC, the share of episodes with an at-fault collision.
+name: navfom_multi_driving
+seed: 7
+episodes: 20
+quick_episodes: 2
+out: runs/eval
+metrics: [sr, pdms, afc, cr]
+collections: [../navfom_tiny/collect.yaml, collect.yaml]
+policies:
+  expert: {type: expert}
+  navfom-multi stage1: {type: navfom, checkpoint: runs/train/navfom_multi/model, threads: 1}
+rigs:
+  six cams: null            # the car's nuScenes-style rig
+tasks:
+  - {name: highway, experiment: ../driving_highway.yaml}

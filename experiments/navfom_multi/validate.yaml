@@ -1,0 +1,22 @@
+# Validation of the multi-body checkpoint against the shipped ones on the wheeled studio object goal, the task
+# navfom-tiny is the default for (validation seed 11: every choice of the recipe is made here, never on seed 7):
+#   navlab evaluate experiments/navfom_multi/validate.yaml        # writes runs/val/navfom_multi_val
+name: navfom_multi_val
+seed: 11
+episodes: 50
+quick_episodes: 2
+out: runs/val
+collections: [../navfom_tiny/collect.yaml, collect.yaml]
+policies:
+  navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}
+  navfom-multi stage1: {type: navfom, checkpoint: runs/train/navfom_multi/model, threads: 1}
+rigs:
+  1 cam:
+    - {azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+  4 cams:
+    - {azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+    - {azimuth_deg: 90, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+    - {azimuth_deg: 180, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+    - {azimuth_deg: -90, height: 1.0, pitch_deg: -10, hfov_deg: 90}
+tasks:
+  - {name: wheeled_objectnav, experiment: ../navfom_tiny/studio_wheeled_objectnav.yaml}
