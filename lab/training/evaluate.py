@@ -238,14 +238,18 @@ def _row(task: str, policy: str, rig: str, rows: list[dict[str, Any]], metrics: 
 
 def _cell_text(row: dict[str, Any] | None, key: str) -> str:
     """``"34 % [22, 48]"`` for rates and scores in percent with the interval (from 3 episodes on); ``"0.81"`` for
-    SPL; ``-`` where the task has no such metric."""
+    SPL; ``"0.78 [0.70, 0.85]"`` for PDMS (a score in [0, 1], as NAVSIM writes it); ``-`` where the task has no
+    such metric."""
     if row is None or not math.isfinite(row[key]):
         return "-"
     if key == "spl":
         return f"{row[key]:.2f}"
-    text = f"{100 * row[key]:.0f} %"
     lo, hi = row[f"{key}_lo95"], row[f"{key}_hi95"]
-    if math.isfinite(lo) and math.isfinite(hi):
+    bounded = math.isfinite(lo) and math.isfinite(hi)
+    if key == "pdms":
+        return f"{row[key]:.2f}" + (f" [{lo:.2f}, {hi:.2f}]" if bounded else "")
+    text = f"{100 * row[key]:.0f} %"
+    if bounded:
         text += f" [{100 * lo:.0f}, {100 * hi:.0f}]"
     return text
 
