@@ -50,6 +50,9 @@ class TrainConfig(_Section):
         budget: BATS token budget of the training sequences (stored in the checkpoint; the policy uses it).
         max_cameras: per episode keep the front camera and a random subset of the others, at most this many
             (null: all); fewer tokens per sample, see lab.training.samples.
+        sampling: how navigation samples are drawn: ``step`` uniformly over every step of every episode (a
+            source of long episodes weighs more), ``source`` a source (dataset and source name) uniformly, then a
+            step of it uniformly, so every body x task of a mixture weighs the same.
         feature_cache: ``auto`` builds / uses the cache; ``off`` encodes images every step (slow path).
         val_fraction: share of episodes held out for the validation loss (by a hash of the episode key).
         log_every / val_every / ckpt_every: in steps. keep_checkpoints: how many step checkpoints to keep.
@@ -74,6 +77,7 @@ class TrainConfig(_Section):
     grad_clip: float = Field(1.0, gt=0, le=1e6)
     budget: int = Field(1024, ge=66, le=1_000_000)
     max_cameras: int | None = Field(None, ge=1, le=8)
+    sampling: Literal["step", "source"] = "step"
     feature_cache: Literal["auto", "off"] = "auto"
     val_fraction: float = Field(0.05, ge=0, lt=1)
     log_every: int = Field(10, ge=1, le=10_000_000)

@@ -123,7 +123,12 @@ def draw_batch(index, cfg: TrainConfig, step: int, rank: int, split: str = "trai
     nav, qa = index.nav[split], index.qa[split]
     n_qa = round(cfg.qa_fraction * cfg.batch_size) if qa else 0
     n_nav = cfg.batch_size - n_qa
-    specs = [nav[int(i)] for i in rng.integers(0, len(nav), n_nav)]
+    if cfg.sampling == "source" and nav:
+        groups = index.source_groups(split)  # a source uniformly, then one of its samples
+        picks = [groups[int(g)] for g in rng.integers(0, len(groups), n_nav)]
+        specs = [nav[int(g[rng.integers(0, len(g))])] for g in picks]
+    else:
+        specs = [nav[int(i)] for i in rng.integers(0, len(nav), n_nav)]
     specs += [qa[int(i)] for i in rng.integers(0, len(qa), n_qa)]
     return specs
 

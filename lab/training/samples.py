@@ -85,6 +85,10 @@ class SampleIndex:
         self.roots = [Path(r) for r in roots]
         self.nav: dict[str, list[NavSpec]] = {"train": [], "val": []}
         self.qa: dict[str, list[QASpec]] = {"train": [], "val": []}
+        # per nav sample, the index of its source (dataset, source name) in ``self.sources``
+        self.nav_source: dict[str, list[int]] = {"train": [], "val": []}
+        self.sources: list[tuple[int, str]] = []
+        source_ids: dict[tuple[int, str], int] = {}
         self.episode_seeds: set[int] = set()
         samplers: dict[int, BatsSampler] = {}
         cols = ["episode", "seed", "step", "instruction", "family", "waypoints", "cam_phi"]
@@ -97,6 +101,7 @@ class SampleIndex:
             for key, rows in by_episode.items():
                 rows.sort(key=lambda r: steps["step"][r])
                 split = "val" if held_out(key, val_fraction) else "train"
+                source = source_ids.setdefault((d, key.split("/", 1)[0]), len(source_ids))
                 cams = _camera_subset(len(steps["cam_phi"][rows[0]]), max_cameras, key)
                 n = len(cams)
                 sampler = samplers.setdefault(n, BatsSampler(budget, n, eps=eps, mode="deterministic"))
@@ -111,7 +116,10 @@ class SampleIndex:
                     current = tuple(((d, r, c), float(pos), float(phis[c])) for c in cams)
                     wp = np.asarray(steps["waypoints"][r], dtype=np.float32).reshape(8, 4)
                     self.nav[split].append(NavSpec(current, history, steps["instruction"][r], steps["family"][r], wp))
+                    self.nav_source[split].append(source)
             self._add_qa(d, root, steps, by_episode, val_fraction)
+        self.sources = list(source_ids)
+        self._groups: dict[str, list[np.ndarray]] = {}
 
     def _add_qa(self, d: int, root: Path, steps: dict, by_episode: dict[str, list[int]], val_fraction: float) -> None:
         qa = read_table(root, "qa").to_pydict()
@@ -131,6 +139,13 @@ class SampleIndex:
             if frames:
                 split = "val" if held_out(key, val_fraction) else "train"
                 self.qa[split].append(QASpec(tuple(frames), qa["kind"][i], qa["question"][i], qa["answer"][i]))
+
+    def source_groups(self, split: str) -> list[np.ndarray]:
+        """Indices into ``nav[split]`` of each source that has samples there, in first-seen order (computed once)."""
+        if split not in self._groups:
+            ids = np.asarray(self.nav_source[split], dtype=np.int64)
+            self._groups[split] = [np.flatnonzero(ids == g) for g in np.unique(ids)]
+        return self._groups[split]
 
     def counts(self) -> dict[str, int]:
         return {

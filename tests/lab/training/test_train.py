@@ -50,6 +50,23 @@ def test_samples_follow_bats_and_the_episode_history(dataset):
     assert any(len(s.history) // len(s.current) < s.current[0][1] for s in nav)
 
 
+def test_source_sampling_weighs_every_source_the_same(dataset, tmp_path):
+    index = SampleIndex([dataset, dataset], budget=400, val_fraction=0.0)
+    assert index.sources == [(0, "flat"), (1, "flat")]  # a source is (dataset, source name)
+    n = len(index.nav["train"])
+    assert index.nav_source["train"].count(0) == index.nav_source["train"].count(1) == n // 2
+    # make source 0 a single sample beside n - 1 of source 1: by step it is drawn 1 / n of the time, by source half
+    index.nav_source["train"] = [0] + [1] * (n - 1)
+    index._groups.clear()
+    first = index.nav["train"][0]
+    shares = {}
+    for sampling in ("step", "source"):
+        cfg = _cfg(dataset, tmp_path / sampling, batch_size=64, qa_fraction=0.0, sampling=sampling)
+        drawn = [s for step in range(20) for s in draw_batch(index, cfg, step, 0)]
+        shares[sampling] = sum(s is first for s in drawn) / len(drawn)
+    assert shares["step"] < 0.05 and 0.4 < shares["source"] < 0.6
+
+
 def test_two_steps_train_and_lower_the_nav_loss_on_a_fixed_batch(dataset, tmp_path):
     cfg = _cfg(dataset, tmp_path / "run", steps=8, lr=3e-3, warmup_steps=1)
     from lab.training.batch import FrameFeatures, build_batch
