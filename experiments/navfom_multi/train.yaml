@@ -4,7 +4,7 @@
 # paper's camera randomisation from the start: up to all 8 cameras a sample under a 1024-token BATS budget
 # (8 cameras: 520 current-frame tokens + 12 history frames; 4 cameras: 38; 1 camera: 191).
 # Measured on 2 free cores: the feature cache of the multi-body set (602 k images of 136 k steps, 12 GB) 25 min;
-# a step of 64 samples 3.4 s (19 samples/s): 800 steps are 46 min, a checkpoint every 200.
+# a step of 64 samples 3.4-4 s: the 800 steps ran 51 min (16.6 samples/s), a checkpoint every 200.
 #   navlab train experiments/navfom_multi/train.yaml     (resumable; the recipe runs it after its demos)
 name: navfom_multi
 data: [data/navfom_tiny, data/navfom_multi]

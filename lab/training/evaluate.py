@@ -88,8 +88,8 @@ METRICS: dict[str, tuple[str, str, Callable[[dict[str, Any]], float | None]]] = 
 
 
 def _at_fault(metrics: dict[str, Any]) -> float | None:
-    """1 where a driving episode had an at-fault collision (its no-collision score NC is 0), else 0; None off the
-    road (no NC)."""
+    """1 where a driving episode had an at-fault collision (its no-collision score NC is 0), else 0; None for a task
+    without NC (not driving)."""
     nc = metrics.get("nc")
     return None if nc is None else float(nc == 0.0)
 
