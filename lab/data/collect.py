@@ -31,11 +31,7 @@ class EpisodeJob:
     index: int
     cfg: Any  # lab.config.ExperimentConfig
     collect: CollectConfig
-    noise: PlanNoise | None = None  # the source's plan noise; None: the collection's
-
-    @property
-    def plan_noise(self) -> PlanNoise:
-        return self.noise if self.noise is not None else self.collect.noise
+    noise: PlanNoise  # the source's plan noise, else the collection's
 
 
 def episode_rng(seed: int, key: str) -> np.random.Generator:
@@ -82,7 +78,7 @@ def plan_jobs(cfg: CollectConfig, base_dir: Path, skip: set[str]) -> list[Episod
                 rig = random_rig(rig_spec, family, episode_rng(cfg.seed, key))
                 robot = exp.robot.model_validate({**exp.robot.model_dump(), "cameras": rig})
                 episode_cfg = exp.model_copy(update={"robot": robot})
-            jobs.append(EpisodeJob(key, src.name, i, episode_cfg, cfg, src.noise))
+            jobs.append(EpisodeJob(key, src.name, i, episode_cfg, cfg, src.noise or cfg.noise))
     return jobs
 
 
@@ -130,7 +126,7 @@ def rollout(job: EpisodeJob) -> EpisodeData:
         learner = _learner(job.collect, robot.family, record_seed(job))
         labelers = _labelers(job.collect, scene, task, policy, robot, rng)
         holder["rec"] = RecordingPolicy(
-            policy, scene, job.plan_noise, job.collect.qa, rng, learner, job.collect.learner.probability, labelers
+            policy, scene, job.noise, job.collect.qa, rng, learner, job.collect.learner.probability, labelers
         )
         return holder["rec"]
 

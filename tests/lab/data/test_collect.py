@@ -98,7 +98,7 @@ def test_a_source_rig_replaces_the_collection_rig(tmp_path):
     assert counts["many"] == {1, 2, 3}  # the collection's rig: 1 to 3 cameras
 
 
-def test_a_source_noise_replaces_the_collection_noise(tmp_path):
+def test_a_source_noise_replaces_the_collection_noise(tmp_path, monkeypatch):
     from lab.data.collect import plan_jobs
     from lab.data.config import load_collect_config
 
@@ -107,9 +107,24 @@ def test_a_source_noise_replaces_the_collection_noise(tmp_path):
         {"name": "rest", "experiment": "flat.yaml", "episodes": 2, "seed": 1001},
     ]
     cfg, base = load_collect_config(str(write_collection(tmp_path, sources=sources)))
-    noise = {job.source: job.plan_noise for job in plan_jobs(cfg, base, set())}
+    noise = {job.source: job.noise for job in plan_jobs(cfg, base, set())}
     assert noise["car"].probability == 0.5 and noise["car"].yaw_deg == 25.0  # unset keys: PlanNoise's defaults
     assert noise["rest"].probability == 0.3  # the collection's
+    # and the recorder of a rollout perturbs plans with the source's noise
+    import lab.data.recorder as recorder
+    from lab.data.collect import rollout
+
+    used = []
+
+    class Spy(recorder.RecordingPolicy):
+        def __init__(self, policy, scene, plan_noise, *rest):
+            used.append(plan_noise.probability)
+            super().__init__(policy, scene, plan_noise, *rest)
+
+    monkeypatch.setattr(recorder, "RecordingPolicy", Spy)
+    job = next(j for j in plan_jobs(cfg, base, set()) if j.source == "car")
+    rollout(job)
+    assert used == [0.5]
 
 
 def test_perturbed_plan_starts_at_the_body_and_turns_by_the_offset():
