@@ -33,7 +33,7 @@ from lab.config.loader import format_error, read_yaml_mapping
 from lab.config.schema import Section
 from lab.studies.common import deep_merge
 
-MAX_LINE = 299  # an error line is shorter than 300 characters
+MAX_LINE = 292  # a message; with the CLI's "error: " in front, an error line is shorter than 300 characters
 MAX_VALUE = 40  # characters of an offending value quoted in an error
 LEVEL_BOUND = 1e4
 
