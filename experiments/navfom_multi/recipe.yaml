@@ -4,13 +4,22 @@
 # experiments/navfom_tiny/collect.yaml, which the recipe runs first so a fresh machine has them), stage 1
 # (train.yaml), validation on the wheeled studio object goal beside navfom-tiny (validate.yaml, seed 11), highway
 # driving from the car's six cameras (evaluate_driving.yaml) and the protocol table (evaluate.yaml). DAgger rounds
-# follow once stage 1's tables say which bodies and tasks need them.
+# follow once stage 1's tables say which bodies and tasks need them. Stage 2 (train_stage2.yaml) adds the object-goal
+# DAgger rounds of the lab-tower chain (experiments/navfom_tiny/recipe_towers.yaml) to the mixture, so the recipe
+# runs the parts of that chain they need first (on a machine that has them, each is a quick no-op: collections skip
+# committed episodes, training stops at its last checkpoint).
 name: navfom_multi
 out: runs/recipe
 stages:
   - {name: tiny_demos, collect: ../navfom_tiny/collect.yaml}
   - {name: demos, collect: collect.yaml}
   - {name: stage1, train: train.yaml}
+  - {name: towers_stage1, train: ../navfom_tiny/train_towers.yaml}
+  - {name: towers_dagger1, collect: ../navfom_tiny/collect_towers_dagger.yaml}
+  - {name: towers_stage1b, train: ../navfom_tiny/train_towers_dagger.yaml}
+  - {name: towers_dagger2, collect: ../navfom_tiny/collect_towers_dagger2.yaml}
+  - {name: towers_dagger3, collect: ../navfom_tiny/collect_towers_dagger3.yaml}
+  - {name: stage2, train: train_stage2.yaml}
   - {name: validate, evaluate: validate.yaml}
   - {name: driving, evaluate: evaluate_driving.yaml}
   - {name: protocol, evaluate: evaluate.yaml}
