@@ -42,7 +42,7 @@ siglip:
     saturation: 0.3
     hue: 0.0                # colours are in the captions
 dinov2:
-  steps: 3000              # ~0.31 s a step (two views, student + teacher) on 2 idle cores: ~16 min
+  steps: 3000              # 1.1-2.4 s a step (two views, student + teacher) on 2 cores: 87 min (measured)
   batch_size: 32
   lr: 0.001
   min_lr_ratio: 0.05
