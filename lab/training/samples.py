@@ -87,7 +87,6 @@ class SampleIndex:
         self.qa: dict[str, list[QASpec]] = {"train": [], "val": []}
         # per nav sample, the index of its source (dataset, source name) in ``self.sources``
         self.nav_source: dict[str, list[int]] = {"train": [], "val": []}
-        self.sources: list[tuple[int, str]] = []
         source_ids: dict[tuple[int, str], int] = {}
         self.episode_seeds: set[int] = set()
         samplers: dict[int, BatsSampler] = {}
@@ -118,7 +117,7 @@ class SampleIndex:
                     self.nav[split].append(NavSpec(current, history, steps["instruction"][r], steps["family"][r], wp))
                     self.nav_source[split].append(source)
             self._add_qa(d, root, steps, by_episode, val_fraction)
-        self.sources = list(source_ids)
+        self.sources: list[tuple[int, str]] = list(source_ids)  # first-seen order: a source's id is its index
         self._groups: dict[str, list[np.ndarray]] = {}
 
     def _add_qa(self, d: int, root: Path, steps: dict, by_episode: dict[str, list[int]], val_fraction: float) -> None:

@@ -144,7 +144,7 @@ def test_driving_columns_are_the_pdms_and_the_at_fault_collision_rate():
     assert row["pdms"] == pytest.approx(0.5625) and row["afc"] == pytest.approx(0.25)
     assert 0.0 <= row["pdms_lo95"] < 0.5625 < row["pdms_hi95"] <= 0.9
     assert _cell_text(row, "afc") == "25 % [5, 70]"
-    assert _cell_text(row, "pdms").startswith("0.56 [")
+    assert _cell_text(row, "pdms") == f"0.56 [{row['pdms_lo95']:.2f}, {row['pdms_hi95']:.2f}]"  # a score, not %
     assert math.isnan(_row("vln", "navfom", "1 cam", [{"outcome": "success", "metrics": {}}], ["afc"])["afc"])
 
 
