@@ -7,7 +7,8 @@
 # follow once stage 1's tables say which bodies and tasks need them. Stage 2 (train_stage2.yaml) adds the object-goal
 # DAgger rounds of the lab-tower chain (experiments/navfom_tiny/recipe_towers.yaml) to the mixture, so the recipe
 # runs the parts of that chain they need first (on a machine that has them, each is a quick no-op: collections skip
-# committed episodes, training stops at its last checkpoint).
+# committed episodes, training stops at its last checkpoint). Stage 3 (train_stage3.yaml) continues stage 2 on the
+same mixture with the planning head's scales fitted to the data (`alpha_task: fit`).
 name: navfom_multi
 out: runs/recipe
 stages:
@@ -20,6 +21,7 @@ stages:
   - {name: towers_dagger2, collect: ../navfom_tiny/collect_towers_dagger2.yaml}
   - {name: towers_dagger3, collect: ../navfom_tiny/collect_towers_dagger3.yaml}
   - {name: stage2, train: train_stage2.yaml}
+  - {name: stage3, train: train_stage3.yaml}
   - {name: validate, evaluate: validate.yaml}
   - {name: driving, evaluate: evaluate_driving.yaml}
   - {name: protocol, evaluate: evaluate.yaml}

@@ -200,7 +200,8 @@ def create_app(store: SessionStore, token: str, limits: ServerLimits, model_info
             "num_waypoints": NUM_WAYPOINTS,
             "waypoint_columns": ["x", "y", "z", "yaw"],
             "valid_dims": {f.value: list(VALID_DIMS[f]) for f in Family},
-            "alpha_task": {f.value: list(ALPHA_TASK[f]) for f in Family},
+            # the served model's own scales: a checkpoint trained with `alpha_task: fit` has the data's, not the paper's
+            "alpha_task": {f.value: list(store.model.config.alpha_task.get(f.value, ALPHA_TASK[f])) for f in Family},
             "encodings": ["jpeg", "png"],
             "limits": asdict(limits),
             "sessions": len(store),

@@ -53,6 +53,10 @@ class TrainConfig(_Section):
         sampling: how navigation samples are drawn: ``step`` uniformly over every step of every episode (a
             source of long episodes weighs more), ``source`` a source (dataset and source name) uniformly, then a
             step of it uniformly, so every body x task of a mixture weighs the same.
+        alpha_task: the planning head's per-family scales: ``model`` keeps the model's (the paper's table for a
+            fresh preset, the checkpoint's when fine-tuning); ``fit`` sets them to the 99th percentile of each
+            waypoint dimension's magnitude in the training split, the paper's rule applied to this data (see
+            lab.training.alpha). The scales are stored in the checkpoint and the policy uses them.
         feature_cache: ``auto`` builds / uses the cache; ``off`` encodes images every step (slow path).
         val_fraction: share of episodes held out for the validation loss (by a hash of the episode key).
         log_every / val_every / ckpt_every: in steps. keep_checkpoints: how many step checkpoints to keep.
@@ -78,6 +82,7 @@ class TrainConfig(_Section):
     budget: int = Field(1024, ge=66, le=1_000_000)
     max_cameras: int | None = Field(None, ge=1, le=8)
     sampling: Literal["step", "source"] = "step"
+    alpha_task: Literal["model", "fit"] = "model"
     feature_cache: Literal["auto", "off"] = "auto"
     val_fraction: float = Field(0.05, ge=0, lt=1)
     log_every: int = Field(10, ge=1, le=10_000_000)

@@ -217,6 +217,12 @@ def train(cfg: TrainConfig, quiet: bool = False, until: int | None = None) -> di
         from lab.config import ConfigError
 
         raise ConfigError(f"data: no navigation samples in {cfg.data} (collect some with `navlab collect`)")
+    if cfg.alpha_task == "fit":  # every rank fits the same scales: the index is the same everywhere
+        from lab.training.alpha import fit_alpha_task
+
+        alpha = fit_alpha_task(((s.family, s.waypoints) for s in index.nav["train"]), model.config.alpha_task)
+        model.config = model.config.model_copy(update={"alpha_task": alpha})
+        console.print(f"alpha_task fitted to the data: {alpha}")
     if rank == 0:
         seeds = sorted(index.episode_seeds)
         (out / "train_seeds.json").write_text(json.dumps(seeds) + "\n")  # evaluation checks it is disjoint
@@ -257,6 +263,7 @@ def train(cfg: TrainConfig, quiet: bool = False, until: int | None = None) -> di
         final = out / "model"
         model.save_pretrained(final)
         summary.update({"model": str(final), "feature_cache": caches is not None, "processes": world})
+        summary["alpha_task"] = {k: list(v) for k, v in model.config.alpha_task.items()}
         summary.update(index.counts())
         (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
         writer.close()

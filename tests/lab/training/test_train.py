@@ -131,3 +131,23 @@ def test_torchrun_two_cpu_processes_train_with_gloo(dataset, tmp_path):
     summary = json.loads((tmp_path / "ddp" / "summary.json").read_text())
     assert summary["processes"] == 2 and summary["steps"] == 2
     assert np.isfinite(summary["loss"])
+
+
+def test_fitted_alpha_task_is_stored_in_the_checkpoint_and_scales_the_targets(dataset, tmp_path):
+    from lab.navfom.model import NavFoM
+    from lab.training.alpha import fit_alpha_task
+
+    summary = train(_cfg(dataset, tmp_path / "fit", steps=1, alpha_task="fit"), quiet=True)
+    index = SampleIndex([dataset], budget=1024)
+    expected = fit_alpha_task(
+        ((s.family, s.waypoints) for s in index.nav["train"]), NavFoM.from_preset("tiny").config.alpha_task
+    )
+    model = NavFoM.from_pretrained(tmp_path / "fit" / "model")
+    assert model.config.alpha_task == expected and summary["alpha_task"]["indoor"] == list(expected["indoor"])
+    assert expected["indoor"] != (1.0, 0.433, 1.0, 2.09)  # this data's scales are not the paper's
+    # the training target is the metric plan divided by the stored scales
+    spec = index.nav["train"][0]
+    sample = model.nav_sample(torch.zeros(1, model.llm.config.hidden_size), spec.waypoints, spec.family)
+    np.testing.assert_allclose(
+        sample.target.numpy() * np.asarray(expected[spec.family]), spec.waypoints, rtol=1e-5, atol=1e-6
+    )
