@@ -9,7 +9,8 @@ quick_episodes: 2
 out: runs/eval
 metrics: [sr, pdms, afc, cr]
 collections: [../navfom_tiny/collect.yaml, collect.yaml, ../navfom_tiny/collect_towers_dagger.yaml,
-  ../navfom_tiny/collect_towers_dagger2.yaml, ../navfom_tiny/collect_towers_dagger3.yaml]
+  ../navfom_tiny/collect_towers_dagger2.yaml, ../navfom_tiny/collect_towers_dagger3.yaml,
+  collect_dagger.yaml]
 policies:
   expert: {type: expert}
   navfom-multi stage1: {type: navfom, checkpoint: runs/train/navfom_multi/model, threads: 1}

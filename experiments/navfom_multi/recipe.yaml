@@ -8,7 +8,8 @@
 # DAgger rounds of the lab-tower chain (experiments/navfom_tiny/recipe_towers.yaml) to the mixture, so the recipe
 # runs the parts of that chain they need first (on a machine that has them, each is a quick no-op: collections skip
 # committed episodes, training stops at its last checkpoint). Stage 3 (train_stage3.yaml) continues stage 2 on the
-same mixture with the planning head's scales fitted to the data (`alpha_task: fit`).
+# same mixture with the planning head's scales fitted to the data (`alpha_task: fit`); stage 3 then drives the first
+# multi-body DAgger round (collect_dagger.yaml), and stage 4 (train_stage4.yaml) trains on it beside the rest.
 name: navfom_multi
 out: runs/recipe
 stages:
@@ -22,6 +23,8 @@ stages:
   - {name: towers_dagger3, collect: ../navfom_tiny/collect_towers_dagger3.yaml}
   - {name: stage2, train: train_stage2.yaml}
   - {name: stage3, train: train_stage3.yaml}
+  - {name: dagger1, collect: collect_dagger.yaml}
+  - {name: stage4, train: train_stage4.yaml}
   - {name: validate, evaluate: validate.yaml}
   - {name: driving, evaluate: evaluate_driving.yaml}
   - {name: protocol, evaluate: evaluate.yaml}

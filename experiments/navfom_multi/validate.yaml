@@ -7,7 +7,8 @@ episodes: 50
 quick_episodes: 2
 out: runs/val
 collections: [../navfom_tiny/collect.yaml, collect.yaml, ../navfom_tiny/collect_towers_dagger.yaml,
-  ../navfom_tiny/collect_towers_dagger2.yaml, ../navfom_tiny/collect_towers_dagger3.yaml]
+  ../navfom_tiny/collect_towers_dagger2.yaml, ../navfom_tiny/collect_towers_dagger3.yaml,
+  collect_dagger.yaml]
 policies:
   navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}
   navfom-multi stage1: {type: navfom, checkpoint: runs/train/navfom_multi/model, threads: 1}
