@@ -63,6 +63,19 @@ def test_metadata_describes_model_and_limits(http):
     assert meta["limits"]["max_cameras"] == 4 and set(meta["families"]) == {"indoor", "uav", "car"}
 
 
+def test_metadata_reports_the_served_models_own_alpha_task(server, http):
+    store = server[1]
+    paper = store.model.config
+    assert http.get("/v1/metadata", headers=AUTH).json()["alpha_task"]["uav"] == [7.93, 3.19, 7.85, 1.04]
+    fitted = {**paper.alpha_task, "uav": (2.21, 1.78, 0.1, 2.35)}  # a checkpoint trained with `alpha_task: fit`
+    store.model.config = paper.model_copy(update={"alpha_task": fitted})
+    try:
+        meta = http.get("/v1/metadata", headers=AUTH).json()
+    finally:
+        store.model.config = paper  # the model is shared by every server test
+    assert meta["alpha_task"]["uav"] == [2.21, 1.78, 0.1, 2.35] and meta["alpha_task"]["car"] == [50.8, 14.9, 1.0, 1.52]
+
+
 def test_act_answers_eight_waypoints_for_the_observation(http):
     r = http.post("/v1/act", json=_act("plain", cameras=[_camera(), _camera(seed=1)]), headers=AUTH)
     assert r.status_code == 200, r.text
