@@ -81,6 +81,11 @@ class TimingConfig(Section):
     yaw_length: bounded(0.0, 10.0, open_lo=True) = Field(0.3, description="metres of path per radian of yaw [m/rad]")
     max_reach: bounded(0.0, 1000.0, open_lo=True) | None = Field(None, description="[m]; null: 4x the family's x scale")
     sample_dt: float = Field(0.01, gt=0, le=0.1, description="reference sampling step [s]")
+    timed_overrun: Literal["retime", "slow_down"] = Field(
+        "retime",
+        description="a driving plan whose instants the body cannot keep: followed along its path, speed changed "
+        "toward the plan's within the limits (retime), or slowed down uniformly, start speed included (slow_down)",
+    )
 
 
 class CameraErrorConfig(Section):

@@ -296,7 +296,8 @@ def _feasibility_table(per_body: dict[str, dict[str, Any]]) -> Table:
         "Feasibility per plan index",
         ["plan", *bodies, "bodies infeasible"],
         note="ok: timed by toppra (cars: through the waypoint times) within the limits from the current velocity; "
-        "infeasible: a fallback, start_velocity_clipped or limits_exceeded (duplicates: repeated waypoints dropped)",
+        "infeasible: a fallback, start_velocity_clipped, limits_exceeded or retimed "
+        "(duplicates: repeated waypoints dropped)",
     )
     for k in range(n):
         verdicts = [v["feasibility"][k] if k < len(v["feasibility"]) else "" for v in per_body.values()]

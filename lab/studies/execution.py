@@ -98,7 +98,8 @@ def tracking_error(arrays: dict[str, np.ndarray], flying: bool) -> tuple[np.ndar
     return arrays["t"], err
 
 
-INFEASIBLE_FLAGS = ("start_velocity_clipped", "limits_exceeded")  # the body could not do what the plan asked
+# the body could not do what the plan asked (retimed: a driving plan whose instants it could not keep)
+INFEASIBLE_FLAGS = ("start_velocity_clipped", "limits_exceeded", "retimed")
 
 
 def plan_feasibility(arrays: dict[str, np.ndarray]) -> list[str]:

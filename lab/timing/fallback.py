@@ -17,6 +17,21 @@ from lab.types import Limits
 REST = 1e-3  # velocity ratio to the limits under which the robot counts as at rest
 
 
+def split_budget(
+    path: GeometricPath, v_lim: np.ndarray, a_lim: np.ndarray, dims: np.ndarray, n: int
+) -> tuple[np.ndarray, np.ndarray, float]:
+    """Grid ``s`` [m] of ``n`` points on ``path``, the cap on ``sd^2`` [(m/s)^2] at each and the bound ``u`` on
+    ``|sdd|`` [m/s^2]: half of each acceleration limit for the curvature term, half for the tangential one, and
+    the velocity limits, in the dims ``dims`` of the heading frame."""
+    s = np.linspace(0.0, path.length, max(n, 2))
+    hd1, hd2 = heading_derivatives(path, s)
+    hd1, hd2, v_lim, a_lim = np.abs(hd1[:, dims]), np.abs(hd2[:, dims]), v_lim[dims], a_lim[dims]
+    with np.errstate(divide="ignore", over="ignore"):
+        cap = np.minimum((v_lim / hd1) ** 2, 0.5 * a_lim / hd2).min(axis=1)
+        u = min(0.5 * float(np.min(a_lim / hd1)), 1e6)
+    return s, np.minimum(cap, X_CAP), u
+
+
 def trapezoid_profile(
     path: GeometricPath, sd_start: float, v_lim: np.ndarray, a_lim: np.ndarray, dims: np.ndarray, n: int
 ) -> SpeedProfile | None:
@@ -27,13 +42,7 @@ def trapezoid_profile(
     holds at the grid points; the speed cap also honours the velocity limits. The two passes of the classic
     profile are cumulative minima (vectorised). ``sd_start`` [m/s] is clipped to what the profile admits.
     """
-    s = np.linspace(0.0, path.length, max(n, 2))
-    hd1, hd2 = heading_derivatives(path, s)
-    hd1, hd2, v_lim, a_lim = np.abs(hd1[:, dims]), np.abs(hd2[:, dims]), v_lim[dims], a_lim[dims]
-    with np.errstate(divide="ignore", over="ignore"):
-        cap = np.minimum((v_lim / hd1) ** 2, 0.5 * a_lim / hd2).min(axis=1)
-        u = min(0.5 * float(np.min(a_lim / hd1)), 1e6)
-    cap = np.minimum(cap, X_CAP)
+    s, cap, u = split_budget(path, v_lim, a_lim, dims, n)
     cap[-1] = 0.0
     # backward pass: x[i] <= x[j] + 2 u (s_j - s_i) for all j >= i, i.e. able to brake for every later cap
     back = np.minimum.accumulate((cap + 2 * u * s)[::-1])[::-1] - 2 * u * s

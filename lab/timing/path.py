@@ -93,20 +93,20 @@ def prepare_points(
         pts[1:, 3] = start[3] + np.cumsum(wrap_angle(np.diff(pts[:, 3])))
     keep = [0]
     for i in range(1, len(pts)):  # at most 8 rows: a loop is clearer than a vectorised running reference
-        if _combined_length(pts[i] - pts[keep[-1]], yaw_length) >= (START_RADIUS if len(keep) == 1 else MIN_STEP):
+        if combined_length(pts[i] - pts[keep[-1]], yaw_length) >= (START_RADIUS if len(keep) == 1 else MIN_STEP):
             keep.append(i)
     last = len(pts) - 1
     if len(keep) > 1 and keep[-1] != last:
         # the last waypoint is the plan's goal: keep it exact and drop its near-duplicate before it instead
         tol = START_RADIUS if len(keep) == 2 else MIN_STEP
-        if _combined_length(pts[last] - pts[keep[-2]], yaw_length) >= tol:
+        if combined_length(pts[last] - pts[keep[-2]], yaw_length) >= tol:
             keep[-1] = last
     if len(keep) < len(pts):
         flags.append("duplicates")
     return pts[keep], tuple(flags)
 
 
-def _combined_length(dq: np.ndarray, yaw_length: float) -> np.ndarray:
+def combined_length(dq: np.ndarray, yaw_length: float) -> np.ndarray:
     """Combined length [m] of ``(..., 4)`` increments: position and ``yaw_length`` metres per radian."""
     return np.sqrt(np.sum(dq[..., :3] ** 2, axis=-1) + (yaw_length * dq[..., 3]) ** 2)
 
@@ -151,8 +151,8 @@ def build_path(points: np.ndarray, velocity: np.ndarray, valid: np.ndarray, yaw_
     current speed maps onto the path exactly. Otherwise (and always at the end) the condition is toppra's
     default, not-a-knot, or zero curvature for two points (a straight line when neither end is clamped).
     """
-    knots = np.concatenate([[0.0], np.cumsum(_combined_length(np.diff(points, axis=0), yaw_length))])
-    speed = float(_combined_length(velocity, yaw_length))
+    knots = np.concatenate([[0.0], np.cumsum(combined_length(np.diff(points, axis=0), yaw_length))])
+    speed = float(combined_length(velocity, yaw_length))
     clamped = speed > MOVING
     end = (2, np.zeros(4)) if len(points) == 2 else "not-a-knot"
     start = (1, velocity / speed) if clamped else ((2, np.zeros(4)) if len(points) == 2 else "not-a-knot")
@@ -196,4 +196,4 @@ def heading_derivatives(path: GeometricPath, s: np.ndarray) -> tuple[np.ndarray,
 
 def is_short(points: np.ndarray, yaw_length: float) -> bool:
     """True when fewer than two points remain or the combined length is under :data:`MIN_STEP` [m]."""
-    return len(points) < 2 or float(np.sum(_combined_length(np.diff(points, axis=0), yaw_length))) < MIN_STEP
+    return len(points) < 2 or float(np.sum(combined_length(np.diff(points, axis=0), yaw_length))) < MIN_STEP

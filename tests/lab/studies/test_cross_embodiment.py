@@ -17,7 +17,7 @@ def test_saturation_counts_time_at_a_limit():
     ex = np.column_stack([x, np.zeros_like(t), np.zeros_like(t), np.zeros_like(t)])
     sat = saturation(t, ex, Limits((1.0, 1.0, 1.0), (100.0, 100.0, 1.0), 1.0, 1.0))
     assert abs(sat["sat_v"] - 0.5) < 0.05 and sat["sat_yaw_rate"] == 0.0
-    assert is_infeasible("start_velocity_clipped") and is_infeasible("fallback:unsolvable")
+    assert is_infeasible("start_velocity_clipped") and is_infeasible("fallback:unsolvable") and is_infeasible("retimed")
     assert not is_infeasible("duplicates") and not is_infeasible("ok")
 
 
