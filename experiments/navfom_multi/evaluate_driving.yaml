@@ -10,11 +10,12 @@ out: runs/eval
 metrics: [sr, pdms, afc, cr]
 collections: [../navfom_tiny/collect.yaml, collect.yaml, ../navfom_tiny/collect_towers_dagger.yaml,
   ../navfom_tiny/collect_towers_dagger2.yaml, ../navfom_tiny/collect_towers_dagger3.yaml,
-  collect_dagger.yaml]
+  collect_dagger.yaml, collect_dagger2.yaml]
 policies:
   expert: {type: expert}
-  navfom-multi stage1: {type: navfom, checkpoint: runs/train/navfom_multi/model, threads: 1}
-  navfom-multi stage2: {type: navfom, checkpoint: runs/train/navfom_multi_stage2/model, threads: 1}
+  navfom-multi stage3: {type: navfom, checkpoint: runs/train/navfom_multi_stage3/model, threads: 1}
+  navfom-multi stage4: {type: navfom, checkpoint: runs/train/navfom_multi_stage4/model, threads: 1}
+  navfom-multi stage5: {type: navfom, checkpoint: runs/train/navfom_multi_stage5/model, threads: 1}
 rigs:
   six cams: null            # the car's nuScenes-style rig
 tasks:

@@ -9,7 +9,10 @@
 # runs the parts of that chain they need first (on a machine that has them, each is a quick no-op: collections skip
 # committed episodes, training stops at its last checkpoint). Stage 3 (train_stage3.yaml) continues stage 2 on the
 # same mixture with the planning head's scales fitted to the data (`alpha_task: fit`); stage 3 then drives the first
-# multi-body DAgger round (collect_dagger.yaml), and stage 4 (train_stage4.yaml) trains on it beside the rest.
+# multi-body DAgger round (collect_dagger.yaml), and stage 4 (train_stage4.yaml) trains on it beside the rest. Stage 4
+# drives the second round (collect_dagger2.yaml, the car at highway speed now that its plans are retimed, and the
+# object goal with 1-8 cameras), and stage 5 (train_stage5.yaml) trains on it. The car is validated on seed 11
+# (validate_driving.yaml) and judged held out on seed 7 (evaluate_driving.yaml).
 name: navfom_multi
 out: runs/recipe
 stages:
@@ -25,6 +28,9 @@ stages:
   - {name: stage3, train: train_stage3.yaml}
   - {name: dagger1, collect: collect_dagger.yaml}
   - {name: stage4, train: train_stage4.yaml}
+  - {name: dagger2, collect: collect_dagger2.yaml}
+  - {name: stage5, train: train_stage5.yaml}
   - {name: validate, evaluate: validate.yaml}
+  - {name: validate_driving, evaluate: validate_driving.yaml}
   - {name: driving, evaluate: evaluate_driving.yaml}
   - {name: protocol, evaluate: evaluate.yaml}

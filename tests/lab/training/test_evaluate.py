@@ -158,7 +158,7 @@ def test_a_null_rig_keeps_the_experiments_own_cameras():
     assert "robot.cameras" not in cells[0].overrides and len(cells[1].overrides["robot.cameras"]) == 1
 
 
-@pytest.mark.parametrize("name", ["evaluate.yaml", "evaluate_driving.yaml", "validate.yaml"])
+@pytest.mark.parametrize("name", ["evaluate.yaml", "evaluate_driving.yaml", "validate.yaml", "validate_driving.yaml"])
 def test_multi_body_evaluations_are_held_out_from_the_recipes_collection(name):
     from lab.runner.episode import episode_seed
     from lab.training.evaluate import load_eval_config
@@ -166,7 +166,7 @@ def test_multi_body_evaluations_are_held_out_from_the_recipes_collection(name):
     root = Path(__file__).resolve().parents[3] / "experiments" / "navfom_multi"
     cfg, base = load_eval_config(root / name)
     train = collection_seeds([base / c for c in cfg.collections])
-    # distinct seeds of every source of every training set (demos, object-goal DAgger rounds, multi-body DAgger round)
-    assert len(train) == 3650 + 3100 + 3 * 1180 + 700
+    # distinct seeds of every source of every training set (demos, object-goal DAgger rounds, multi-body DAgger rounds)
+    assert len(train) == 3650 + 3100 + 3 * 1180 + 700 + 710
     episodes = max([cfg.episodes, *(t.episodes or 0 for t in cfg.tasks)])
     assert not train & {episode_seed(cfg.seed, i) for i in range(episodes)}
