@@ -20,6 +20,7 @@ from lab.types import Limits
 TOL = 1e-9  # relative slack on a limit that counts as within it (floating point only)
 MAX_SAMPLES = 20_000  # a reference longer than this many samples gets a coarser dt (tiny limits, long paths)
 MAX_ITER = 8  # time-scaling rounds; one normally suffices, the rest absorb resampling at new instants
+START_KEPT = 0.99  # a start speed cut below this fraction of the robot's own is flagged "start_velocity_clipped"
 
 
 class Ratios(NamedTuple):

@@ -16,7 +16,7 @@ import numpy as np
 
 from lab.config.schema import TimingConfig
 from lab.timing.fallback import stop_reference, trapezoid_profile
-from lab.timing.limits_check import SpeedProfile, fit_to_limits, sample_profile
+from lab.timing.limits_check import START_KEPT, SpeedProfile, fit_to_limits, sample_profile
 from lab.timing.path import (
     GeometricPath,
     build_path,
@@ -38,7 +38,6 @@ from lab.types import Limits, RobotState, Waypoints
 ACC_MARGIN = 0.99
 VEL_MARGIN = 0.9999
 SLOW_FACTOR = 20.0  # a toppra result slower than this times the plain bound is checked against the trapezoid
-START_KEPT = 0.99  # a start speed cut below this fraction of the robot's own is flagged "start_velocity_clipped"
 _DEFAULT_CFG = TimingConfig()
 
 

@@ -50,14 +50,14 @@ def tracking_profile(
     a_lim: np.ndarray,
     dims: np.ndarray,
     n: int,
-) -> tuple[SpeedProfile | None, bool]:
+) -> tuple[SpeedProfile | None, float]:
     """Speed along ``path`` on ``n`` grid points that starts at ``sd_start`` [m/s] and follows the target.
 
     The target (``target_sd`` [m/s] at path positions ``target_s`` [m], linear in between, constant beyond) is
     a wish: it is cut by the limits' speed caps and lowered ahead of every slower stretch by what braking at
     the tangential bound needs; the profile then moves toward it from the start speed at that bound. The
     limits' own caps are hard: the profile can always brake for them, and a start speed above what they admit
-    is cut. Returns the profile (None when its times are not finite) and whether the start speed was cut.
+    is cut. Returns the profile (None when its times are not finite) and the start speed kept [m/s].
     """
     s, cap, u = split_budget(path, v_lim, a_lim, dims, n)
     # in x = sd^2, accelerating at |sdd| <= u changes x by at most 2 u ds: braking for every later cap
@@ -69,5 +69,5 @@ def tracking_profile(
     step = 2 * u * np.diff(s)
     for i in range(len(s) - 1):  # a clip toward the wish each stage; n is a few hundred
         x[i + 1] = min(np.clip(wish[i + 1], x[i] - step[i], x[i] + step[i]), back[i + 1])
-    cut = bool(x[0] < sd_start**2 * (1.0 - 1e-9))
-    return SpeedProfile.from_grid(s, np.sqrt(np.maximum(x, 0.0))), cut
+    sd = np.sqrt(np.maximum(x, 0.0))
+    return SpeedProfile.from_grid(s, sd), float(sd[0])

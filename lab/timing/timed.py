@@ -21,7 +21,7 @@ from scipy.interpolate import CubicSpline
 
 from lab.config.schema import TimingConfig
 from lab.timing.fallback import stop_reference
-from lab.timing.limits_check import fit_to_limits, sample_profile, time_grid
+from lab.timing.limits_check import START_KEPT, fit_to_limits, sample_profile, time_grid
 from lab.timing.path import build_path, heading_dims, is_short, path_speed, start_vector
 from lab.timing.reference import TimedReference
 from lab.timing.speed_tracking import distinct_points, segment_speeds, tracking_profile
@@ -139,13 +139,14 @@ def _retimed(
     sd_start = path_speed(path, vel, cfg.yaw_length)
     dims = heading_dims(mask)
     v_lim, a_lim = limits.velocity_vector(), limits.acceleration_vector()
-    profile, cut = tracking_profile(path, sd_start, target_s, target_sd, v_lim, a_lim, dims, 4 * cfg.grid_points)
+    profile, kept = tracking_profile(path, sd_start, target_s, target_sd, v_lim, a_lim, dims, 4 * cfg.grid_points)
     if profile is None:  # a stage at zero speed (a target of zero): cannot happen for distinct points
         return stop_reference(pose, vel, limits, t0, cfg.sample_dt, (*flags, "unsolvable"))
-    if cut:
-        flags = (*flags, "start_velocity_clipped")
     ref = fit_to_limits(lambda k: sample_profile(path, profile, t0, cfg.sample_dt, k, "timed", flags), limits)
     if ref is None:
         return stop_reference(pose, vel, limits, t0, cfg.sample_dt, (*flags, "unsolvable"))
-    ref.meta.update(waypoint_dt=waypoint_dt, path_length=path.length, sd_start=float(profile.sd[0]))
+    kept /= ref.time_scale  # the limit fit's own slow-down, normally none, also scales the start
+    if kept < START_KEPT * sd_start - 1e-9:
+        ref = replace(ref, flags=(*ref.flags, "start_velocity_clipped"))
+    ref.meta.update(waypoint_dt=waypoint_dt, path_length=path.length, sd_start=kept, sd_requested=sd_start)
     return ref

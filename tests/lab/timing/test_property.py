@@ -75,3 +75,30 @@ def test_stop_plans_brake_within_limits_and_end_at_rest(state, lim) -> None:
     ref = parameterize(Waypoints.stop(GROUND, state.pose), state, lim)
     assert ref.status == "stop"
     check(ref, lim, state)
+
+
+car_states = st.builds(
+    RobotState,
+    t=st.floats(0.0, 100.0),
+    pose=st.builds(Pose, st.floats(-100, 100), st.floats(-10, 10), st.just(0.0), st.floats(-4, 4)),
+    velocity=st.tuples(st.floats(-40, 40), st.floats(-40, 40), st.just(0.0)),
+    yaw_rate=st.floats(-1, 1),
+)
+car_coord = st.one_of(st.floats(-120.0, 120.0), st.sampled_from(EXTREMES))
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(arrays(np.float64, (8, 4), elements=car_coord), car_states, st.floats(-1.0, 0.0))
+def test_any_timed_car_plan_gives_a_reference_within_limits_that_starts_at_the_cars_velocity(pts, state, age):
+    car = Limits((40.0, 17.9, 1.0), (5.0, 5.0, 1.0), 0.95, 2.0)
+    waypoints = Waypoints(pts, (True, True, False, True), state.pose, state.t + age)  # a plan up to 1 s old
+    ref = parameterize(waypoints, state, car, waypoint_dt=0.5)
+    assert ref.status in ("timed", "stop")
+    assert np.isfinite(ref.q).all() and np.isfinite(ref.qd).all() and np.isfinite(ref.qdd).all()
+    r = limit_ratio(ref, car)
+    assert r.velocity <= 1.01 and r.acceleration <= 1.01, (r, ref.status, ref.flags)
+    np.testing.assert_allclose(ref.q[0, :2], [state.pose.x, state.pose.y], atol=1e-9)
+    speed = float(np.hypot(*state.velocity[:2]))
+    if "start_velocity_clipped" not in ref.flags and ref.status == "timed":  # no jump at a replan (START_KEPT: 1 %)
+        # below 1 mm/s the path's start tangent is free (lab.timing.path.MOVING): only the speed is kept
+        np.testing.assert_allclose(ref.qd[0, :2], state.velocity[:2], atol=0.01 * speed + 2e-3)
