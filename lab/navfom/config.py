@@ -37,6 +37,8 @@ class NavFoMConfig(BaseModel):
         num_waypoints: M, waypoints per trajectory.
         alpha_task: per-family scale ``(x, y, z, yaw)`` [m, m, m, rad] of the normalised [-1, 1] outputs.
         beta: weight of the navigation loss, ``L = beta * L_nav + L_QA``.
+        nav_weights: per-family weights ``(x, y, z, yaw)`` of each dim's normalised squared error in ``L_nav``
+            (a family not listed: all 1). A training setting, stored with the checkpoint.
         budget / eps: BATS token budget B and lower-bound probability (used by the sampler, stored here so a
             checkpoint carries the budget it was trained with).
         time_pe_dim / angle_pe_dim: widths of the sinusoidal TimePE / AnglePE (even; AnglePE's halves encode
@@ -59,6 +61,7 @@ class NavFoMConfig(BaseModel):
     num_waypoints: int = Field(NUM_WAYPOINTS, gt=0)
     alpha_task: dict[str, Vec4] = Field(default_factory=_default_alpha)
     beta: float = Field(10.0, ge=0)
+    nav_weights: dict[str, Vec4] = Field(default_factory=dict)
     budget: int = Field(2048, gt=0)
     eps: float = Field(0.1, gt=0, lt=1)
     time_pe_dim: int = Field(64, gt=0)
@@ -84,6 +87,9 @@ class NavFoMConfig(BaseModel):
         for fam, alpha in self.alpha_task.items():
             if any(a <= 0 for a in alpha):
                 raise ValueError(f"alpha_task.{fam}: scales must be > 0, got {alpha}")
+        for fam, weight in self.nav_weights.items():
+            if fam not in self.alpha_task or any(not 0 <= w <= 1e3 for w in weight):
+                raise ValueError(f"nav_weights.{fam}: a family of alpha_task with weights in [0, 1000], got {weight}")
         return self
 
     @property

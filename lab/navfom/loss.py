@@ -24,11 +24,13 @@ class NavSample:
         embeds: ``(L, C)`` sequence from ``NavFoM.build_nav_sequence`` (ends with the action token).
         target: ``(8, 4)`` ground-truth waypoints ``(x, y, z, yaw)`` divided by the family's ``alpha_task``.
         valid: ``(4,)`` bool, the dims the family uses (``lab.types.VALID_DIMS``).
+        weight: ``(4,)`` weight of each dim's squared error (the family's ``nav_weights``); None: all 1.
     """
 
     embeds: torch.Tensor
     target: torch.Tensor
     valid: torch.Tensor
+    weight: torch.Tensor | None = None
 
 
 @dataclass
@@ -49,6 +51,7 @@ class Batch:
         embeds: ``(B, L, C)``; attention_mask: ``(B, L)`` long, 1 on real positions (right padded).
         is_nav: ``(B,)`` bool; target: ``(B, 8, 4)`` and valid: ``(B, 4)`` (zeros / False on QA rows).
         labels: ``(B, L)`` long (``IGNORE`` on nav rows and padding).
+        weight: ``(B, 4)`` per-dim weights of the nav rows' squared errors (ones elsewhere).
     """
 
     embeds: torch.Tensor
@@ -57,6 +60,7 @@ class Batch:
     target: torch.Tensor
     valid: torch.Tensor
     labels: torch.Tensor
+    weight: torch.Tensor | None = None
 
 
 def collate(samples: Sequence[NavSample | QASample], num_waypoints: int = 8) -> Batch:
@@ -70,6 +74,7 @@ def collate(samples: Sequence[NavSample | QASample], num_waypoints: int = 8) -> 
     is_nav = torch.zeros(B, dtype=torch.bool, device=ref.device)
     target = torch.zeros(B, num_waypoints, 4, device=ref.device)
     valid = torch.zeros(B, 4, dtype=torch.bool, device=ref.device)
+    weight = torch.ones(B, 4, device=ref.device)
     labels = torch.full((B, L), IGNORE, dtype=torch.long, device=ref.device)
     rows = []
     for i, s in enumerate(samples):
@@ -80,10 +85,12 @@ def collate(samples: Sequence[NavSample | QASample], num_waypoints: int = 8) -> 
             is_nav[i] = True
             target[i] = s.target
             valid[i] = torch.as_tensor(s.valid, dtype=torch.bool)
+            if s.weight is not None:
+                weight[i] = torch.as_tensor(s.weight, dtype=weight.dtype)
         else:
             labels[i, :n] = s.labels
     embeds = torch.stack(rows)
-    return Batch(embeds, mask, is_nav, target, valid, labels)
+    return Batch(embeds, mask, is_nav, target, valid, labels, weight)
 
 
 def last_positions(attention_mask: torch.Tensor) -> torch.Tensor:
@@ -97,19 +104,25 @@ def position_ids(attention_mask: torch.Tensor) -> torch.Tensor:
     return (attention_mask.long().cumsum(-1) - 1).clamp_(min=0)
 
 
-def nav_mse(pred: torch.Tensor, target: torch.Tensor, valid_mask: torch.Tensor) -> torch.Tensor:
-    """MSE over the valid dims only.
+def nav_mse(
+    pred: torch.Tensor, target: torch.Tensor, valid_mask: torch.Tensor, weight: torch.Tensor | None = None
+) -> torch.Tensor:
+    """MSE over the valid dims only, each dim's squared error weighted.
 
     Args:
         pred, target: ``(B, M, 4)`` normalised waypoints.
         valid_mask: ``(B, 4)`` or ``(4,)`` bool.
+        weight: ``(B, 4)`` or ``(4,)`` per-dim weights; None: all 1.
 
     Returns:
-        Scalar: mean of the squared errors over every valid (sample, waypoint, dim) element; 0 when none.
+        Scalar: the weighted sum of the squared errors over every valid (sample, waypoint, dim) element divided
+        by their count (with unit weights, their mean); 0 when none.
     """
     pred = pred.float()  # reduce in float32 even for a bfloat16 model
     m = valid_mask.to(pred.dtype).expand(pred.shape[0], 4).unsqueeze(1).expand_as(pred)
     sq = (pred - target.to(pred.dtype)).square() * m  # masking (not indexing) keeps invalid targets out of the graph
+    if weight is not None:
+        sq = sq * weight.to(pred.dtype).expand(pred.shape[0], 4).unsqueeze(1)
     return sq.sum() / m.sum().clamp(min=1.0)
 
 
@@ -162,7 +175,8 @@ def co_training_loss(
         h = hidden[nav]
         last = last_positions(batch.attention_mask[nav])
         pred = plan_head(h[torch.arange(h.shape[0], device=h.device), last])
-        nav_loss = nav_mse(pred, batch.target[nav], batch.valid[nav])
+        weight = batch.weight[nav] if batch.weight is not None else None
+        nav_loss = nav_mse(pred, batch.target[nav], batch.valid[nav], weight)
     if (~nav).any():
         # LM head only where a next-token target exists: full (L x 152k) logits would not fit for 7B
         sel, targets = next_token_targets(batch.labels[~nav])

@@ -182,7 +182,10 @@ class NavFoM(nn.Module):
         family = Family(family)
         alpha = torch.tensor(self.config.alpha_task[family.value], dtype=torch.float32)
         target = torch.as_tensor(np.asarray(waypoints, dtype=np.float32)) / alpha
-        return NavSample(embeds, target.to(self.device), torch.tensor(VALID_DIMS[family], device=self.device))
+        valid = torch.tensor(VALID_DIMS[family], device=self.device)
+        w = self.config.nav_weights.get(family.value)
+        weight = torch.tensor(w, dtype=torch.float32, device=self.device) if w is not None else None
+        return NavSample(embeds, target.to(self.device), valid, weight)
 
     def qa_sample(
         self, question: str, frames: Sequence[FrameTokens], kind: Literal["image", "video"], answer: str

@@ -9,6 +9,8 @@ from pydantic import Field, model_validator
 
 from lab.config.strict import Strict
 
+NavWeight = Annotated[float, Field(ge=0, le=1000)]  # weight of one dim's squared error in the navigation loss
+
 
 class _Section(Strict):
     """Strict (lab.config.strict): unknown keys, non-finite numbers and booleans as numbers are errors."""
@@ -57,6 +59,9 @@ class TrainConfig(_Section):
             fresh preset, the checkpoint's when fine-tuning); ``fit`` sets them to the 99th percentile of each
             waypoint dimension's magnitude in the training split, the paper's rule applied to this data (see
             lab.training.alpha). The scales are stored in the checkpoint and the policy uses them.
+        nav_weights: per-family weights ``(x, y, z, yaw)`` of each dim's normalised squared error in the
+            navigation loss, e.g. ``{car: [1, 10, 1, 10]}`` where the car's lateral and yaw targets are small in
+            the head's units (null: keep the model's, all 1 for a fresh preset). Stored in the checkpoint.
         feature_cache: ``auto`` builds / uses the cache; ``off`` encodes images every step (slow path).
         val_fraction: share of episodes held out for the validation loss (by a hash of the episode key).
         log_every / val_every / ckpt_every: in steps. keep_checkpoints: how many step checkpoints to keep.
@@ -83,6 +88,7 @@ class TrainConfig(_Section):
     max_cameras: int | None = Field(None, ge=1, le=8)
     sampling: Literal["step", "source"] = "step"
     alpha_task: Literal["model", "fit"] = "model"
+    nav_weights: dict[Literal["indoor", "uav", "car"], tuple[NavWeight, NavWeight, NavWeight, NavWeight]] | None = None
     feature_cache: Literal["auto", "off"] = "auto"
     val_fraction: float = Field(0.05, ge=0, lt=1)
     log_every: int = Field(10, ge=1, le=10_000_000)

@@ -223,6 +223,9 @@ def train(cfg: TrainConfig, quiet: bool = False, until: int | None = None) -> di
         alpha = fit_alpha_task(((s.family, s.waypoints) for s in index.nav["train"]), model.config.alpha_task)
         model.config = model.config.model_copy(update={"alpha_task": alpha})
         console.print(f"alpha_task fitted to the data: {alpha}")
+    if cfg.nav_weights is not None:  # validated by TrainConfig; the model stores them with the checkpoint
+        weights = {str(k): tuple(float(x) for x in v) for k, v in cfg.nav_weights.items()}
+        model.config = model.config.model_copy(update={"nav_weights": weights})
     if rank == 0:
         seeds = sorted(index.episode_seeds)
         (out / "train_seeds.json").write_text(json.dumps(seeds) + "\n")  # evaluation checks it is disjoint
@@ -264,6 +267,7 @@ def train(cfg: TrainConfig, quiet: bool = False, until: int | None = None) -> di
         model.save_pretrained(final)
         summary.update({"model": str(final), "feature_cache": caches is not None, "processes": world})
         summary["alpha_task"] = {k: list(v) for k, v in model.config.alpha_task.items()}
+        summary["nav_weights"] = {k: list(v) for k, v in model.config.nav_weights.items()}
         summary.update(index.counts())
         (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
         writer.close()

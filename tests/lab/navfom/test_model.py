@@ -116,6 +116,33 @@ def test_nav_mse_masks_invalid_dims() -> None:
     assert float(nav_mse(pred, target, torch.zeros(2, 4, dtype=torch.bool))) == 0.0
 
 
+def test_nav_weights_scale_each_dims_squared_error_and_reach_the_batch() -> None:
+    g = torch.Generator().manual_seed(0)
+    pred, target = torch.rand(2, 8, 4, generator=g), torch.rand(2, 8, 4, generator=g)
+    valid = torch.tensor([VALID_DIMS[Family.CAR], VALID_DIMS[Family.CAR]])
+    weight = torch.tensor([[1.0, 10.0, 1.0, 10.0], [1.0, 1.0, 1.0, 1.0]])
+    sq = (pred - target).square()
+    manual = (sq[0][:, 0].sum() + 10 * sq[0][:, 1].sum() + 10 * sq[0][:, 3].sum() + sq[1][:, [0, 1, 3]].sum()) / 48
+    torch.testing.assert_close(nav_mse(pred, target, valid, weight), manual)
+    torch.testing.assert_close(nav_mse(pred, target, valid, torch.ones(2, 4)), nav_mse(pred, target, valid))
+    # the model's nav_weights set the sample's weight for its family only; collate carries it, ones elsewhere
+    weighted = NavFoM.from_preset("tiny", seed=1, nav_weights={"car": (1.0, 10.0, 1.0, 10.0)})
+    emb = torch.zeros(3, weighted.llm.config.hidden_size)
+    car = weighted.nav_sample(emb, np.zeros((8, 4)), "car")
+    ground = weighted.nav_sample(emb, np.zeros((8, 4)), "indoor")
+    assert car.weight.tolist() == [1.0, 10.0, 1.0, 10.0] and ground.weight is None
+    assert collate([car, ground]).weight.tolist() == [[1.0, 10.0, 1.0, 10.0], [1.0, 1.0, 1.0, 1.0]]
+
+
+def test_nav_weights_must_name_a_family_and_be_non_negative() -> None:
+    from lab.navfom.config import NavFoMConfig
+
+    with pytest.raises(ValueError, match=r"nav_weights\.boat"):
+        NavFoMConfig.preset("tiny", nav_weights={"boat": (1.0, 1.0, 1.0, 1.0)})
+    with pytest.raises(ValueError, match=r"nav_weights\.car"):
+        NavFoMConfig.preset("tiny", nav_weights={"car": (1.0, -1.0, 1.0, 1.0)})
+
+
 def test_qa_ce_matches_selected_positions() -> None:
     g = torch.Generator().manual_seed(0)
     logits = torch.randn(2, 6, 11, generator=g)

@@ -133,6 +133,19 @@ def test_torchrun_two_cpu_processes_train_with_gloo(dataset, tmp_path):
     assert np.isfinite(summary["loss"])
 
 
+def test_nav_weights_are_stored_in_the_checkpoint_and_weigh_the_samples(dataset, tmp_path):
+    from lab.navfom.model import NavFoM
+
+    weights = {"indoor": (1.0, 5.0, 1.0, 2.0)}
+    summary = train(_cfg(dataset, tmp_path / "w", steps=1, nav_weights=weights), quiet=True)
+    model = NavFoM.from_pretrained(tmp_path / "w" / "model")
+    assert model.config.nav_weights == weights and summary["nav_weights"] == {"indoor": [1.0, 5.0, 1.0, 2.0]}
+    sample = model.nav_sample(torch.zeros(1, model.llm.config.hidden_size), np.zeros((8, 4)), "indoor")
+    assert sample.weight.tolist() == [1.0, 5.0, 1.0, 2.0]
+    with pytest.raises(ValueError, match="nav_weights"):
+        _cfg(dataset, tmp_path / "bad", nav_weights={"indoor": (1.0, -2.0, 1.0, 1.0)})
+
+
 def test_fitted_alpha_task_is_stored_in_the_checkpoint_and_scales_the_targets(dataset, tmp_path):
     from lab.navfom.model import NavFoM
     from lab.training.alpha import fit_alpha_task
