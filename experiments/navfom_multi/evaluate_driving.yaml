@@ -16,6 +16,7 @@ policies:
   navfom-multi stage3: {type: navfom, checkpoint: runs/train/navfom_multi_stage3/model, threads: 1}
   navfom-multi stage4: {type: navfom, checkpoint: runs/train/navfom_multi_stage4/model, threads: 1}
   navfom-multi stage5: {type: navfom, checkpoint: runs/train/navfom_multi_stage5/model, threads: 1}
+  navfom-multi stage5b: {type: navfom, checkpoint: runs/train/navfom_multi_stage5b/model, threads: 1}
 rigs:
   six cams: null            # the car's nuScenes-style rig
 tasks:

@@ -11,7 +11,8 @@
 # same mixture with the planning head's scales fitted to the data (`alpha_task: fit`); stage 3 then drives the first
 # multi-body DAgger round (collect_dagger.yaml), and stage 4 (train_stage4.yaml) trains on it beside the rest. Stage 4
 # drives the second round (collect_dagger2.yaml, the car at highway speed now that its plans are retimed, and the
-# object goal with 1-8 cameras), and stage 5 (train_stage5.yaml) trains on it. The car is validated on seed 11
+# object goal with 1-8 cameras), and stage 5 (train_stage5.yaml) trains on it; stage 5b (train_stage5b.yaml) is
+# stage 5 with the car's lateral and yaw errors weighted 10x in the loss. The car is validated on seed 11
 # (validate_driving.yaml) and judged held out on seed 7 (evaluate_driving.yaml).
 name: navfom_multi
 out: runs/recipe
@@ -30,6 +31,7 @@ stages:
   - {name: stage4, train: train_stage4.yaml}
   - {name: dagger2, collect: collect_dagger2.yaml}
   - {name: stage5, train: train_stage5.yaml}
+  - {name: stage5b, train: train_stage5b.yaml}
   - {name: validate, evaluate: validate.yaml}
   - {name: validate_driving, evaluate: validate_driving.yaml}
   - {name: driving, evaluate: evaluate_driving.yaml}

@@ -13,6 +13,7 @@ policies:
   navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}
   navfom-multi stage4: {type: navfom, checkpoint: runs/train/navfom_multi_stage4/model, threads: 1}
   navfom-multi stage5: {type: navfom, checkpoint: runs/train/navfom_multi_stage5/model, threads: 1}
+  navfom-multi stage5b: {type: navfom, checkpoint: runs/train/navfom_multi_stage5b/model, threads: 1}
 rigs:
   1 cam:
     - {azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}

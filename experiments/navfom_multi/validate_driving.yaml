@@ -15,6 +15,7 @@ policies:
   expert: {type: expert}
   navfom-multi stage4: {type: navfom, checkpoint: runs/train/navfom_multi_stage4/model, threads: 1}
   navfom-multi stage5: {type: navfom, checkpoint: runs/train/navfom_multi_stage5/model, threads: 1}
+  navfom-multi stage5b: {type: navfom, checkpoint: runs/train/navfom_multi_stage5b/model, threads: 1}
 rigs:
   six cams: null            # the car's nuScenes-style rig
 tasks:
