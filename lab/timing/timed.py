@@ -73,7 +73,8 @@ def timed_reference(
     if len(world) == 0:
         return stop_reference(pose, vel, limits, t0, cfg.sample_dt, (*flags, "too_short"))
     offset = world[:, :3] - pose[:3]
-    dist = np.linalg.norm(offset, axis=1)
+    with np.errstate(over="ignore", invalid="ignore"):  # 1e300 m plans: an inf distance, clipped to the reach below
+        dist = np.linalg.norm(offset, axis=1)
     far = dist > max_reach
     if far.any():
         flags.append("clipped")
