@@ -60,7 +60,7 @@ class Batch:
     target: torch.Tensor
     valid: torch.Tensor
     labels: torch.Tensor
-    weight: torch.Tensor | None = None
+    weight: torch.Tensor
 
 
 def collate(samples: Sequence[NavSample | QASample], num_waypoints: int = 8) -> Batch:
@@ -175,8 +175,7 @@ def co_training_loss(
         h = hidden[nav]
         last = last_positions(batch.attention_mask[nav])
         pred = plan_head(h[torch.arange(h.shape[0], device=h.device), last])
-        weight = batch.weight[nav] if batch.weight is not None else None
-        nav_loss = nav_mse(pred, batch.target[nav], batch.valid[nav], weight)
+        nav_loss = nav_mse(pred, batch.target[nav], batch.valid[nav], batch.weight[nav])
     if (~nav).any():
         # LM head only where a next-token target exists: full (L x 152k) logits would not fit for 7B
         sel, targets = next_token_targets(batch.labels[~nav])

@@ -8,6 +8,7 @@ from typing import Annotated, Any, Literal
 from pydantic import Field, model_validator
 
 from lab.config.strict import Strict
+from lab.types import Family
 
 NavWeight = Annotated[float, Field(ge=0, le=1000)]  # weight of one dim's squared error in the navigation loss
 
@@ -88,7 +89,7 @@ class TrainConfig(_Section):
     max_cameras: int | None = Field(None, ge=1, le=8)
     sampling: Literal["step", "source"] = "step"
     alpha_task: Literal["model", "fit"] = "model"
-    nav_weights: dict[Literal["indoor", "uav", "car"], tuple[NavWeight, NavWeight, NavWeight, NavWeight]] | None = None
+    nav_weights: dict[Family, tuple[NavWeight, NavWeight, NavWeight, NavWeight]] | None = None
     feature_cache: Literal["auto", "off"] = "auto"
     val_fraction: float = Field(0.05, ge=0, lt=1)
     log_every: int = Field(10, ge=1, le=10_000_000)

@@ -224,7 +224,7 @@ def train(cfg: TrainConfig, quiet: bool = False, until: int | None = None) -> di
         model.config = model.config.model_copy(update={"alpha_task": alpha})
         console.print(f"alpha_task fitted to the data: {alpha}")
     if cfg.nav_weights is not None:  # validated by TrainConfig; the model stores them with the checkpoint
-        weights = {str(k): tuple(float(x) for x in v) for k, v in cfg.nav_weights.items()}
+        weights = {k.value: tuple(float(x) for x in v) for k, v in cfg.nav_weights.items()}
         model.config = model.config.model_copy(update={"nav_weights": weights})
     if rank == 0:
         seeds = sorted(index.episode_seeds)

@@ -94,8 +94,11 @@ def test_a_slower_stretch_ahead_is_braked_for_in_time():
 
 def test_a_plan_to_stay_put_brakes_the_car_to_rest():
     state = RobotState(0.0, Pose(), (25.0, 0.0, 0.0))
-    ref = parameterize(Waypoints(np.zeros((8, 4)), CAR, Pose(), 0.0), state, LIMITS, waypoint_dt=0.5)
-    assert ref.status in ("stop", "timed") and ref.qd[-1, 0] == pytest.approx(0.0, abs=1e-9)
+    pts = np.zeros((8, 4))
+    pts[:, 3] = 2e-3  # [rad] not the stop plan (Waypoints.is_stop), but no path left: 0.6 mm of combined length
+    ref = parameterize(Waypoints(pts, CAR, Pose(), 0.0), state, LIMITS, waypoint_dt=0.5)
+    assert ref.status == "stop" and ref.flags == ("retimed", "too_short")
+    assert ref.qd[-1, 0] == pytest.approx(0.0, abs=1e-9) and ref.duration == pytest.approx(25.0 / 5.0, abs=0.02)
     _v, a = ref.heading_frame_rates()
     assert np.abs(a[:, :2]).max() <= 5.0 * (1 + 1e-6)
 
