@@ -7,6 +7,10 @@ and never speeds up again, even when the next plan asks for more speed. Here the
 its timing is replaced: the speed along the path moves from the current speed toward the plan's own segment
 speeds at a bounded tangential acceleration, braking early enough for a slower stretch ahead.
 
+Known limit: a path shorter than the braking distance to the plan's speed (a plan that stops 10 m ahead of a car
+at 25 m/s) ends faster than the plan asks, and the reference then holds its last pose
+(:class:`lab.timing.reference.TimedReference`) until the next replan. No evaluated plan was measured doing so.
+
 Budget (:func:`lab.timing.fallback.split_budget`, shared with the trapezoid fallback): half of each acceleration
 limit goes to the tangential term (one constant ``|sdd|`` bound) and half to the curvature term (a speed cap
 per grid point), so the limits hold at the grid points; :func:`lab.timing.limits_check.fit_to_limits` checks
