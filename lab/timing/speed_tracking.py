@@ -9,7 +9,8 @@ speeds at a bounded tangential acceleration, braking early enough for a slower s
 
 Known limit: a path shorter than the braking distance to the plan's speed (a plan that stops 10 m ahead of a car
 at 25 m/s) ends faster than the plan asks, and the reference then holds its last pose
-(:class:`lab.timing.reference.TimedReference`) until the next replan. No evaluated plan was measured doing so.
+(:class:`lab.timing.reference.TimedReference`) until the next replan. How often evaluated plans do so is not
+measured.
 
 Budget (:func:`lab.timing.fallback.split_budget`, shared with the trapezoid fallback): half of each acceleration
 limit goes to the tangential term (one constant ``|sdd|`` bound) and half to the curvature term (a speed cap
