@@ -12,7 +12,9 @@
 # multi-body DAgger round (collect_dagger.yaml), and stage 4 (train_stage4.yaml) trains on it beside the rest. Stage 4
 # drives the second round (collect_dagger2.yaml, the car at highway speed now that its plans are retimed, and the
 # object goal with 1-8 cameras), and stage 5 (train_stage5.yaml) trains on it; stage 5b (train_stage5b.yaml) is
-# stage 5 with the car's lateral and yaw errors weighted 10x in the loss. The car is validated on seed 11
+# stage 5 with the car's lateral and yaw errors weighted 10x in the loss, and stage 6 (train_stage6.yaml) adds to
+# that a 4x share of the car's samples (`source_weights`). Stage 6 drives the third round, the car only
+# (collect_dagger3.yaml), and stage 7 (train_stage7.yaml) continues stage 6 on it. The car is validated on seed 11
 # (validate_driving.yaml) and judged held out on seed 7 (evaluate_driving.yaml).
 name: navfom_multi
 out: runs/recipe
@@ -32,6 +34,9 @@ stages:
   - {name: dagger2, collect: collect_dagger2.yaml}
   - {name: stage5, train: train_stage5.yaml}
   - {name: stage5b, train: train_stage5b.yaml}
+  - {name: stage6, train: train_stage6.yaml}
+  - {name: dagger3, collect: collect_dagger3.yaml}
+  - {name: stage7, train: train_stage7.yaml}
   - {name: validate, evaluate: validate.yaml}
   - {name: validate_driving, evaluate: validate_driving.yaml}
   - {name: driving, evaluate: evaluate_driving.yaml}

@@ -8,12 +8,13 @@ quick_episodes: 2
 out: runs/val
 collections: [../navfom_tiny/collect.yaml, collect.yaml, ../navfom_tiny/collect_towers_dagger.yaml,
   ../navfom_tiny/collect_towers_dagger2.yaml, ../navfom_tiny/collect_towers_dagger3.yaml,
-  collect_dagger.yaml, collect_dagger2.yaml]
+  collect_dagger.yaml, collect_dagger2.yaml, collect_dagger3.yaml]
 policies:
   navfom-tiny: {type: navfom, checkpoint: navfom-tiny, threads: 1}
   navfom-multi stage4: {type: navfom, checkpoint: runs/train/navfom_multi_stage4/model, threads: 1}
   navfom-multi stage5: {type: navfom, checkpoint: runs/train/navfom_multi_stage5/model, threads: 1}
   navfom-multi stage5b: {type: navfom, checkpoint: runs/train/navfom_multi_stage5b/model, threads: 1}
+  navfom-multi stage6: {type: navfom, checkpoint: runs/train/navfom_multi_stage6/model, threads: 1}
 rigs:
   1 cam:
     - {azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}

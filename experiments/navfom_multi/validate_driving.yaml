@@ -10,12 +10,13 @@ out: runs/val
 metrics: [sr, pdms, afc, cr]
 collections: [../navfom_tiny/collect.yaml, collect.yaml, ../navfom_tiny/collect_towers_dagger.yaml,
   ../navfom_tiny/collect_towers_dagger2.yaml, ../navfom_tiny/collect_towers_dagger3.yaml,
-  collect_dagger.yaml, collect_dagger2.yaml]
+  collect_dagger.yaml, collect_dagger2.yaml, collect_dagger3.yaml]
 policies:
   expert: {type: expert}
   navfom-multi stage4: {type: navfom, checkpoint: runs/train/navfom_multi_stage4/model, threads: 1}
   navfom-multi stage5: {type: navfom, checkpoint: runs/train/navfom_multi_stage5/model, threads: 1}
   navfom-multi stage5b: {type: navfom, checkpoint: runs/train/navfom_multi_stage5b/model, threads: 1}
+  navfom-multi stage6: {type: navfom, checkpoint: runs/train/navfom_multi_stage6/model, threads: 1}
 rigs:
   six cams: null            # the car's nuScenes-style rig
 tasks:

@@ -11,6 +11,7 @@ from lab.config.strict import Strict
 from lab.types import Family
 
 NavWeight = Annotated[float, Field(ge=0, le=1000)]  # weight of one dim's squared error in the navigation loss
+SourceWeight = Annotated[float, Field(gt=0, le=1000)]  # relative draw weight of a source under ``sampling: source``
 
 
 class _Section(Strict):
@@ -56,6 +57,8 @@ class TrainConfig(_Section):
         sampling: how navigation samples are drawn: ``step`` uniformly over every step of every episode (a
             source of long episodes weighs more), ``source`` a source (dataset and source name) uniformly, then a
             step of it uniformly, so every body x task of a mixture weighs the same.
+        source_weights: with ``sampling: source``, per-family draw weights of a source (unnamed families 1), e.g.
+            ``{car: 4}`` draws each car source four times as often as any other source (null: all equal).
         alpha_task: the planning head's per-family scales: ``model`` keeps the model's (the paper's table for a
             fresh preset, the checkpoint's when fine-tuning); ``fit`` sets them to the 99th percentile of each
             waypoint dimension's magnitude in the training split, the paper's rule applied to this data (see
@@ -88,6 +91,7 @@ class TrainConfig(_Section):
     budget: int = Field(1024, ge=66, le=1_000_000)
     max_cameras: int | None = Field(None, ge=1, le=8)
     sampling: Literal["step", "source"] = "step"
+    source_weights: dict[Family, SourceWeight] | None = None
     alpha_task: Literal["model", "fit"] = "model"
     nav_weights: dict[Family, tuple[NavWeight, NavWeight, NavWeight, NavWeight]] | None = None
     feature_cache: Literal["auto", "off"] = "auto"
@@ -103,6 +107,8 @@ class TrainConfig(_Section):
     def _warmup(self) -> TrainConfig:
         if self.warmup_steps >= self.steps and self.steps > 1:
             raise ValueError(f"warmup_steps ({self.warmup_steps}) must be < steps ({self.steps})")
+        if self.source_weights and self.sampling != "source":
+            raise ValueError("source_weights needs sampling: source")
         return self
 
 

@@ -124,13 +124,33 @@ def draw_batch(index, cfg: TrainConfig, step: int, rank: int, split: str = "trai
     n_qa = round(cfg.qa_fraction * cfg.batch_size) if qa else 0
     n_nav = cfg.batch_size - n_qa
     if cfg.sampling == "source" and nav:
-        groups = index.source_groups(split)  # a source uniformly, then one of its samples
-        picks = [groups[int(g)] for g in rng.integers(0, len(groups), n_nav)]
+        groups = index.source_groups(split)  # a source (uniformly unless weighted), then one of its samples
+        if cfg.source_weights:
+            w = np.array([cfg.source_weights.get(f, 1.0) for f in index.source_families(split)])
+            picks = [groups[int(g)] for g in rng.choice(len(groups), n_nav, p=w / w.sum())]
+        else:
+            picks = [groups[int(g)] for g in rng.integers(0, len(groups), n_nav)]
         specs = [nav[int(g[rng.integers(0, len(g))])] for g in picks]
     else:
         specs = [nav[int(i)] for i in rng.integers(0, len(nav), n_nav)]
     specs += [qa[int(i)] for i in rng.integers(0, len(qa), n_qa)]
     return specs
+
+
+def family_shares(index, cfg: TrainConfig, split: str = "train") -> dict[str, float]:
+    """The expected share of each family among a batch's navigation samples under ``cfg.sampling`` (and
+    ``cfg.source_weights``), rounded to 1e-4."""
+    if cfg.sampling == "source":
+        families = index.source_families(split)
+        w = np.array([(cfg.source_weights or {}).get(f, 1.0) for f in families])
+    else:
+        families = [spec.family for spec in index.nav[split]]
+        w = np.ones(len(families))
+    total = w.sum() or 1.0
+    shares: dict[str, float] = {}
+    for f, x in zip(families, w, strict=True):
+        shares[f] = shares.get(f, 0.0) + float(x) / total
+    return {f: round(v, 4) for f, v in sorted(shares.items())}
 
 
 def _latest(out: Path) -> Path | None:
@@ -268,6 +288,7 @@ def train(cfg: TrainConfig, quiet: bool = False, until: int | None = None) -> di
         summary.update({"model": str(final), "feature_cache": caches is not None, "processes": world})
         summary["alpha_task"] = {k: list(v) for k, v in model.config.alpha_task.items()}
         summary["nav_weights"] = {k: list(v) for k, v in model.config.nav_weights.items()}
+        summary["family_shares"] = family_shares(index, cfg)
         summary.update(index.counts())
         (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
         writer.close()

@@ -146,6 +146,10 @@ class SampleIndex:
             self._groups[split] = [np.flatnonzero(ids == g) for g in np.unique(ids)]
         return self._groups[split]
 
+    def source_families(self, split: str) -> list[str]:
+        """The family of each of :meth:`source_groups` (a source is one body x task, so one family)."""
+        return [self.nav[split][int(g[0])].family for g in self.source_groups(split)]
+
     def counts(self) -> dict[str, int]:
         return {
             f"{kind}_{split}": len(getattr(self, kind)[split]) for kind in ("nav", "qa") for split in ("train", "val")

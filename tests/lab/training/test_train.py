@@ -14,7 +14,7 @@ import yaml
 
 from lab.testing.datasets import collect_tiny
 from lab.training.config import TrainConfig
-from lab.training.loop import draw_batch, lr_factor, train
+from lab.training.loop import draw_batch, family_shares, lr_factor, train
 from lab.training.samples import SampleIndex
 
 
@@ -65,6 +65,31 @@ def test_source_sampling_weighs_every_source_the_same(dataset, tmp_path):
         drawn = [s for step in range(20) for s in draw_batch(index, cfg, step, 0)]
         shares[sampling] = sum(s is first for s in drawn) / len(drawn)
     assert shares["step"] < 0.05 and 0.4 < shares["source"] < 0.6
+
+
+def test_source_weights_draw_a_family_s_sources_more_often(dataset, tmp_path):
+    import dataclasses
+
+    index = SampleIndex([dataset, dataset], budget=400, val_fraction=0.0)
+    n = len(index.nav["train"])
+    index.nav_source["train"] = [0] + [1] * (n - 1)  # source 0: one sample, made a car's
+    index.nav["train"][0] = dataclasses.replace(index.nav["train"][0], family="car")
+    index._groups.clear()
+    assert index.source_families("train") == ["car", "indoor"]
+    first = index.nav["train"][0]
+    cfg = _cfg(dataset, tmp_path, batch_size=64, qa_fraction=0.0, sampling="source", source_weights={"car": 3})
+    drawn = [s for step in range(20) for s in draw_batch(index, cfg, step, 0)]
+    assert 0.70 < sum(s is first for s in drawn) / len(drawn) < 0.80  # 3 / (3 + 1)
+    assert [id(s) for s in draw_batch(index, cfg, 5, 0)] == [id(s) for s in draw_batch(index, cfg, 5, 0)]
+    assert family_shares(index, cfg) == {"car": 0.75, "indoor": 0.25}
+    by_step = _cfg(dataset, tmp_path, sampling="step")
+    assert family_shares(index, by_step) == {"car": round(1 / n, 4), "indoor": round(1 - 1 / n, 4)}
+    with pytest.raises(ValueError, match="source_weights needs sampling: source"):
+        _cfg(dataset, tmp_path, source_weights={"car": 3})
+    with pytest.raises(ValueError):
+        _cfg(dataset, tmp_path, sampling="source", source_weights={"boat": 3})
+    with pytest.raises(ValueError):
+        _cfg(dataset, tmp_path, sampling="source", source_weights={"car": 0})
 
 
 def test_two_steps_train_and_lower_the_nav_loss_on_a_fixed_batch(dataset, tmp_path):
@@ -140,6 +165,7 @@ def test_nav_weights_are_stored_in_the_checkpoint_and_weigh_the_samples(dataset,
     summary = train(_cfg(dataset, tmp_path / "w", steps=1, nav_weights=weights), quiet=True)
     model = NavFoM.from_pretrained(tmp_path / "w" / "model")
     assert model.config.nav_weights == weights and summary["nav_weights"] == {"indoor": [1.0, 5.0, 1.0, 2.0]}
+    assert summary["family_shares"] == {"indoor": 1.0}
     sample = model.nav_sample(torch.zeros(1, model.llm.config.hidden_size), np.zeros((8, 4)), "indoor")
     assert sample.weight.tolist() == [1.0, 5.0, 1.0, 2.0]
     with pytest.raises(ValueError, match="nav_weights"):
