@@ -18,8 +18,8 @@ class NavFoMPolicyConfig(Section):
     checkpoint: str | None = Field(
         "navfom-tiny",
         description="directory made by NavFoM.save_pretrained, or 'navfom-tiny' (the checkpoint shipped with the "
-        "lab, the default) or 'navfom-tiny-towers' (the same on the lab-pretrained towers); null: the preset with "
-        "random weights",
+        "lab, the default), 'navfom-tiny-towers' (the same on the lab-pretrained towers) or 'navfom-multi' (the "
+        "multi-body recipe's stage 7, which drives the car); null: the preset with random weights",
     )
     preset: Literal["tiny", "paper"] = Field("tiny", description="architecture when no checkpoint is given")
     dinov2_path: str | None = Field(

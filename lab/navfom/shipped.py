@@ -5,7 +5,10 @@
 the shipped stage 1g is round 6's, ``train_dagger6.yaml``); its files live in
 ``lab/navfom/checkpoints/navfom-tiny``. ``navfom-tiny-towers`` is the same model trained on the vision towers
 pretrained on lab renders (``lab/navfom/towers``) by ``experiments/navfom_tiny/recipe_towers.yaml`` (its stage
-1c, ``train_towers_dagger2.yaml``), in ``lab/navfom/checkpoints/navfom-tiny-towers``.
+1c, ``train_towers_dagger2.yaml``), in ``lab/navfom/checkpoints/navfom-tiny-towers``. ``navfom-multi`` is stage 7
+of the multi-body recipe (``experiments/navfom_multi/recipe.yaml``, ``train_stage7.yaml``): trained on every body
+and task, the first checkpoint that drives the highway car from its six cameras; in
+``lab/navfom/checkpoints/navfom-multi``.
 """
 
 from __future__ import annotations
@@ -15,7 +18,7 @@ from functools import lru_cache
 from pathlib import Path
 
 CHECKPOINTS = Path(__file__).resolve().parent / "checkpoints"
-SHIPPED = ("navfom-tiny", "navfom-tiny-towers")
+SHIPPED = ("navfom-tiny", "navfom-tiny-towers", "navfom-multi")
 # Vision towers pretrained on lab renders (`navlab pretrain experiments/pretrain/lab_towers.yaml`): transformers
 # `save_pretrained` directories that `dinov2_path` / `siglip_path` name like real DINOv2 / SigLIP weights.
 TOWERS = Path(__file__).resolve().parent / "towers"
