@@ -21,6 +21,9 @@ def test_navfom_multi_resolves_and_carries_the_recipe_s_scales_and_weights():
     assert model.config.alpha_task["car"] == pytest.approx((96.668, 13.537, 1.0, 0.456))
     assert model.config.nav_weights == {"car": (1.0, 10.0, 1.0, 10.0)}
     assert checkpoint_fingerprint("navfom-multi") != checkpoint_fingerprint("navfom-tiny-towers")
+    # the vision towers stay frozen through the recipe: they are the shipped lab towers
+    lab = NavFoM.from_preset("tiny", dinov2_path="lab-dinov2", siglip_path="lab-siglip")
+    assert model.vision.encoder_fingerprint() == lab.vision.encoder_fingerprint()
 
 
 @pytest.mark.episodes
