@@ -88,8 +88,11 @@ def read_rows(db: Path) -> list[dict[str, Any]]:
     """Every stored row of the results database ``db`` (``ResultsStore.rows``), decodable or an error.
 
     Raises:
-        ResultsDatabaseError: ``db`` is not a results database, or a row's JSON cannot be decoded.
+        ResultsDatabaseError: ``db`` is missing (a reader never creates one) or not a results database, or a row's
+            JSON cannot be decoded.
     """
+    if not Path(db).is_file():
+        raise ResultsDatabaseError(f"{db}: no results database there")
     with ResultsStore(db) as store:
         try:
             rows = store.rows()

@@ -42,3 +42,16 @@ def test_cli_export_and_bad_run_dir(serial_sweep, tmp_path, capsys):  # noqa: F8
     (tmp_path / "empty").mkdir()
     assert main(["export", str(tmp_path / "empty")]) == 2
     assert capsys.readouterr().err.strip().endswith("not a run directory (no results.db)")
+
+
+def test_reading_a_run_without_a_database_creates_nothing(tmp_path):
+    import pytest
+
+    from lab.report.load import load_run
+    from lab.results.store import ResultsDatabaseError
+
+    missing = tmp_path / "not-a-run"
+    for read in (flat_rows, load_run):
+        with pytest.raises(ResultsDatabaseError, match="no results database there"):
+            read(missing)
+    assert not missing.exists()  # a reader never makes the directory or an empty results.db
