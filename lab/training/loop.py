@@ -126,7 +126,7 @@ def draw_batch(index, cfg: TrainConfig, step: int, rank: int, split: str = "trai
     if cfg.sampling == "source" and nav:
         groups = index.source_groups(split)  # a source (uniformly unless weighted), then one of its samples
         if cfg.source_weights:
-            w = np.array([cfg.source_weights.get(f, 1.0) for f in index.source_families(split)])
+            w = source_draw_weights(index, cfg, split)
             picks = [groups[int(g)] for g in rng.choice(len(groups), n_nav, p=w / w.sum())]
         else:
             picks = [groups[int(g)] for g in rng.integers(0, len(groups), n_nav)]
@@ -137,12 +137,19 @@ def draw_batch(index, cfg: TrainConfig, step: int, rank: int, split: str = "trai
     return specs
 
 
+def source_draw_weights(index, cfg: TrainConfig, split: str) -> np.ndarray:
+    """The relative draw weight of each of ``index.source_groups(split)``: its family's ``source_weights``, 1
+    for a family not named (all 1 without ``source_weights``)."""
+    weights = cfg.source_weights or {}
+    return np.array([weights.get(f, 1.0) for f in index.source_families(split)])
+
+
 def family_shares(index, cfg: TrainConfig, split: str = "train") -> dict[str, float]:
     """The expected share of each family among a batch's navigation samples under ``cfg.sampling`` (and
     ``cfg.source_weights``), rounded to 1e-4."""
     if cfg.sampling == "source":
         families = index.source_families(split)
-        w = np.array([(cfg.source_weights or {}).get(f, 1.0) for f in families])
+        w = source_draw_weights(index, cfg, split)
     else:
         families = [spec.family for spec in index.nav[split]]
         w = np.ones(len(families))
