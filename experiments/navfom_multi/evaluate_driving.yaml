@@ -10,7 +10,7 @@ out: runs/eval
 metrics: [sr, pdms, afc, cr]
 collections: [../navfom_tiny/collect.yaml, collect.yaml, ../navfom_tiny/collect_towers_dagger.yaml,
   ../navfom_tiny/collect_towers_dagger2.yaml, ../navfom_tiny/collect_towers_dagger3.yaml,
-  collect_dagger.yaml, collect_dagger2.yaml, collect_dagger3.yaml]
+  collect_dagger.yaml, collect_dagger2.yaml, collect_dagger3.yaml, collect_dagger4.yaml]
 policies:
   expert: {type: expert}
   navfom-multi stage3: {type: navfom, checkpoint: runs/train/navfom_multi_stage3/model, threads: 1}

@@ -14,8 +14,10 @@
 # object goal with 1-8 cameras), and stage 5 (train_stage5.yaml) trains on it; stage 5b (train_stage5b.yaml) is
 # stage 5 with the car's lateral and yaw errors weighted 10x in the loss, and stage 6 (train_stage6.yaml) adds to
 # that a 4x share of the car's samples (`source_weights`). Stage 6 drives the third round, the car only
-# (collect_dagger3.yaml), and stage 7 (train_stage7.yaml) continues stage 6 on it. The car is validated on seed 11
-# (validate_driving.yaml) and judged held out on seed 7 (evaluate_driving.yaml).
+# (collect_dagger3.yaml), and stage 7 (train_stage7.yaml) continues stage 6 on it. Stage 7 drives the fourth round
+# (collect_dagger4.yaml: the car, the UAV and the ground bodies' VLN and search), and stage 8 (train_stage8.yaml)
+# continues stage 7 on it. The car is validated on seed 11 (validate_driving.yaml) and judged held out on seed 7
+# (evaluate_driving.yaml).
 name: navfom_multi
 out: runs/recipe
 stages:
@@ -37,6 +39,8 @@ stages:
   - {name: stage6, train: train_stage6.yaml}
   - {name: dagger3, collect: collect_dagger3.yaml}
   - {name: stage7, train: train_stage7.yaml}
+  - {name: dagger4, collect: collect_dagger4.yaml}
+  - {name: stage8, train: train_stage8.yaml}
   - {name: validate, evaluate: validate.yaml}
   - {name: validate_driving, evaluate: validate_driving.yaml}
   - {name: driving, evaluate: evaluate_driving.yaml}

@@ -216,7 +216,7 @@ def collect(cfg: CollectConfig, base_dir: str | Path = ".", quiet: bool = False)
     if writer.finished:
         console.print(f"[dim]resuming: {len(writer.finished)} episode(s) already in {cfg.out}[/dim]")
     n_steps = n_qa = 0
-    outcomes: dict[str, int] = {}
+    by_source: dict[str, dict[str, int]] = {}
     try:
         with progress_bar(console, quiet) as progress:
             bar = progress.add_task(f"collect {cfg.name}", total=len(jobs), last="")
@@ -224,14 +224,38 @@ def collect(cfg: CollectConfig, base_dir: str | Path = ".", quiet: bool = False)
                 writer.add(data)
                 n_steps += len(data.steps)
                 n_qa += len(data.qa)
-                outcomes[data.episode["outcome"]] = outcomes.get(data.episode["outcome"], 0) + 1
+                counts = by_source.setdefault(data.episode["source"], {})
+                counts[data.episode["outcome"]] = counts.get(data.episode["outcome"], 0) + 1
                 progress.update(bar, advance=1, last=f"{data.episode['episode']}: {len(data.steps)} steps")
     finally:
         writer.flush()  # a clean stop (or Ctrl-C) commits the partial shard
     summary = {"episodes": len(writer.finished), "new_episodes": len(jobs), "new_steps": n_steps, "new_qa": n_qa}
+    outcomes: dict[str, int] = {}
+    for counts in by_source.values():
+        for outcome, n in counts.items():
+            outcomes[outcome] = outcomes.get(outcome, 0) + n
     summary["outcomes"] = outcomes
+    summary["source_outcomes"] = by_source
     console.print(
         f"{cfg.out}: {summary['episodes']} episodes ({len(jobs)} new: {n_steps} steps, {n_qa} QA pairs; "
         f"outcomes {outcomes})"
     )
+    if by_source:
+        console.print(outcome_table(by_source))
     return summary
+
+
+def outcome_table(by_source: dict[str, dict[str, int]]) -> Any:
+    """A rich table of the new episodes' outcomes per source (episodes, success %, each outcome's count): where a
+    DAgger learner drove, it says which bodies and tasks it fails on, which is what the next round is chosen by."""
+    from rich.table import Table
+
+    kinds = sorted({o for counts in by_source.values() for o in counts} - {"success"})
+    table = Table("source", title="new episodes by source")
+    for column in ("episodes", "success", *kinds):
+        table.add_column(column, justify="right")
+    for source, counts in by_source.items():
+        n = sum(counts.values())
+        row = [str(counts.get(k, 0)) for k in kinds]
+        table.add_row(source, str(n), f"{100 * counts.get('success', 0) / n:.0f} %", *row)
+    return table

@@ -66,6 +66,31 @@ def test_same_config_collects_the_same_samples(dataset, tmp_path):
     assert a == b
 
 
+def test_summary_counts_outcomes_per_source(tmp_path):
+    from lab.data.collect import collect
+    from lab.data.config import load_collect_config
+
+    cfg, base = load_collect_config(str(write_collection(tmp_path, 2)))
+    summary = collect(cfg, base, quiet=True)
+    assert list(summary["source_outcomes"]) == ["flat"]
+    assert sum(summary["source_outcomes"]["flat"].values()) == 2
+    assert summary["outcomes"] == summary["source_outcomes"]["flat"]
+
+
+def test_outcome_table_gives_each_sources_success_share():
+    from rich.console import Console
+
+    from lab.data.collect import outcome_table
+
+    console = Console(record=True, width=100)
+    console.print(outcome_table({"car": {"success": 3, "collision": 1}, "uav": {"crashed": 2}}))
+    rows = [line for line in console.export_text().splitlines() if "car" in line or "uav" in line]
+    assert [[cell.strip() for cell in r.split("│")[1:6]] for r in rows] == [
+        ["car", "4", "75 %", "1", "0"],
+        ["uav", "2", "0 %", "0", "2"],
+    ]
+
+
 def test_rig_randomisation_ranges_and_uav_layout():
     spec = RigRandomization()
     rng = np.random.default_rng(0)

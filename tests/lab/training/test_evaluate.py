@@ -167,6 +167,6 @@ def test_multi_body_evaluations_are_held_out_from_the_recipes_collection(name):
     cfg, base = load_eval_config(root / name)
     train = collection_seeds([base / c for c in cfg.collections])
     # distinct seeds of every source of every training set (demos, object-goal DAgger rounds, multi-body DAgger rounds)
-    assert len(train) == 3650 + 3100 + 3 * 1180 + 700 + 710 + 160
+    assert len(train) == 3650 + 3100 + 3 * 1180 + 700 + 710 + 160 + 470
     episodes = max([cfg.episodes, *(t.episodes or 0 for t in cfg.tasks)])
     assert not train & {episode_seed(cfg.seed, i) for i in range(episodes)}
