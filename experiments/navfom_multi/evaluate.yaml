@@ -16,6 +16,7 @@ policies:
   navfom-multi stage4: {type: navfom, checkpoint: runs/train/navfom_multi_stage4/model, threads: 1}
   navfom-multi stage5: {type: navfom, checkpoint: runs/train/navfom_multi_stage5/model, threads: 1}
   navfom-multi stage7: {type: navfom, checkpoint: navfom-multi, threads: 1}  # shipped as navfom-multi
+  navfom-multi stage8: {type: navfom, checkpoint: runs/train/navfom_multi_stage8/model, threads: 1}
 rigs:
   1 cam:
     - {azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}

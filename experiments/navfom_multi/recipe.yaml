@@ -16,8 +16,8 @@
 # that a 4x share of the car's samples (`source_weights`). Stage 6 drives the third round, the car only
 # (collect_dagger3.yaml), and stage 7 (train_stage7.yaml) continues stage 6 on it. Stage 7 drives the fourth round
 # (collect_dagger4.yaml: the car, the UAV and the ground bodies' VLN and search), and stage 8 (train_stage8.yaml)
-# continues stage 7 on it. The car is validated on seed 11 (validate_driving.yaml) and judged held out on seed 7
-# (evaluate_driving.yaml).
+# continues stage 7 on it; stage 8b (train_stage8b.yaml) is stage 8 at a lower learning rate. The car is validated
+# on seed 11 (validate_driving.yaml) and judged held out on seed 7 (evaluate_driving.yaml).
 name: navfom_multi
 out: runs/recipe
 stages:
@@ -41,6 +41,7 @@ stages:
   - {name: stage7, train: train_stage7.yaml}
   - {name: dagger4, collect: collect_dagger4.yaml}
   - {name: stage8, train: train_stage8.yaml}
+  - {name: stage8b, train: train_stage8b.yaml}
   - {name: validate, evaluate: validate.yaml}
   - {name: validate_driving, evaluate: validate_driving.yaml}
   - {name: driving, evaluate: evaluate_driving.yaml}

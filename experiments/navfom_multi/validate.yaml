@@ -16,6 +16,8 @@ policies:
   navfom-multi stage5b: {type: navfom, checkpoint: runs/train/navfom_multi_stage5b/model, threads: 1}
   navfom-multi stage6: {type: navfom, checkpoint: runs/train/navfom_multi_stage6/model, threads: 1}
   navfom-multi stage7: {type: navfom, checkpoint: navfom-multi, threads: 1}  # shipped as navfom-multi
+  navfom-multi stage8: {type: navfom, checkpoint: runs/train/navfom_multi_stage8/model, threads: 1}
+  navfom-multi stage8b: {type: navfom, checkpoint: runs/train/navfom_multi_stage8b/model, threads: 1}
 rigs:
   1 cam:
     - {azimuth_deg: 0, height: 1.0, pitch_deg: -10, hfov_deg: 90}

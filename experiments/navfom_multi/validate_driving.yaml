@@ -18,6 +18,8 @@ policies:
   navfom-multi stage5b: {type: navfom, checkpoint: runs/train/navfom_multi_stage5b/model, threads: 1}
   navfom-multi stage6: {type: navfom, checkpoint: runs/train/navfom_multi_stage6/model, threads: 1}
   navfom-multi stage7: {type: navfom, checkpoint: navfom-multi, threads: 1}  # shipped as navfom-multi
+  navfom-multi stage8: {type: navfom, checkpoint: runs/train/navfom_multi_stage8/model, threads: 1}
+  navfom-multi stage8b: {type: navfom, checkpoint: runs/train/navfom_multi_stage8b/model, threads: 1}
 rigs:
   six cams: null            # the car's nuScenes-style rig
 tasks:

@@ -58,6 +58,8 @@ class CorpusSection(_Section):
         image_size: square render side [px] (NavFoM tiny feeds 128 px to both towers).
         train_shards / eval_shards: shard counts; evaluation shards use held-out scene seeds.
         workers: rendering processes.
+        closeup: share of training views framed on one object at a narrow FoV (``corpus.closeup_view``);
+            evaluation shards never have them, so held-out figures stay on the rigs' own views.
     """
 
     seed: int = Field(0, ge=0, le=2**32 - 1)
@@ -68,6 +70,7 @@ class CorpusSection(_Section):
     train_shards: int = Field(16, ge=1, le=10_000)
     eval_shards: int = Field(1, ge=1, le=10_000)
     workers: int = Field(2, ge=1, le=256)
+    closeup: float = Field(0.0, ge=0.0, le=1.0)
 
     @field_validator("kinds")
     @classmethod

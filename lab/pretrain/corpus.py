@@ -39,6 +39,7 @@ class ShardSpec:
     scenes: int
     views: int
     image_size: int
+    closeup: float = 0.0  # share of views framed on one object (training shards only; 0 draws nothing extra)
 
     @property
     def name(self) -> str:
@@ -119,6 +120,48 @@ def sample_view(kind: str, scene: Any, rng: np.random.Generator, size: int) -> t
         yaw = heading + math.radians(azimuths[int(rng.integers(6))] + rng.normal(0.0, 8.0))
     cam = Camera(phi=0.0, height=float(height), pitch=float(pitch), hfov=hfov, width=size, height_px=size, far=60.0)
     return Pose(float(xy[0]), float(xy[1]), 0.0, float(yaw)), cam
+
+
+CLOSEUP_RANGE = (0.6, 3.0)  # camera-to-footprint distance of a close-up [m]
+CLOSEUP_HFOV = (25.0, 75.0)  # its horizontal FoV [deg]: narrower than any rig's, so the object gets the pixels
+
+
+def closeup_view(scene: Any, rng: np.random.Generator, size: int, tries: int = 30) -> tuple[Pose, Camera] | None:
+    """A camera framed on one object: a free point 0.6-3 m from its footprint with a clear line of sight to its
+    centre, aimed at it, the FoV narrowed so the object spans about 60-90 % of the frame's width. None when no
+    object of ``scene`` gets such a point within ``tries`` draws (the caller then samples an ordinary view).
+
+    Why: at the rigs' 75-120 deg a chair is a few 8 px patches at 128 px, where chair and armchair or table and
+    desk differ by a pixel or two; a close-up is a higher-resolution look at the same mesh, rendered, not upsampled.
+    """
+    import pybullet as p
+
+    objects = [o for o in scene.objects if o.category not in ("building", "tree")]
+    if not objects:
+        return None
+    for _ in range(tries):
+        o = objects[int(rng.integers(len(objects)))]
+        xy = scene.sample_free_point(rng, 0.25)
+        dist = float(o.footprint_distance(xy))
+        if not CLOSEUP_RANGE[0] <= dist <= CLOSEUP_RANGE[1]:
+            continue
+        height = float(rng.uniform(0.25, 1.8))
+        centre = np.array(o.position[:2], dtype=float)
+        centre_z = float(o.position[2]) if len(o.position) > 2 else float(o.half_extents[2])
+        eye = [float(xy[0]), float(xy[1]), height]
+        hit = p.rayTest(eye, [float(centre[0]), float(centre[1]), centre_z], physicsClientId=scene.client)[0][0]
+        if hit != o.body_id:
+            continue  # a wall or another piece is in the way
+        ground = float(np.hypot(*(centre - xy)))
+        radius = float(np.hypot(o.half_extents[0], o.half_extents[1]))
+        fill = rng.uniform(0.6, 0.9)
+        hfov = math.degrees(2.0 * math.atan2(radius / fill, max(ground - radius, 0.2)))
+        hfov = float(np.clip(hfov, *CLOSEUP_HFOV))
+        yaw = math.atan2(centre[1] - xy[1], centre[0] - xy[0]) + float(rng.normal(0.0, 0.05))
+        pitch = float(np.clip(math.atan2(centre_z - height, ground), math.radians(-45.0), math.radians(10.0)))
+        cam = Camera(phi=0.0, height=height, pitch=pitch, hfov=math.radians(hfov), width=size, height_px=size, far=60.0)
+        return Pose(float(xy[0]), float(xy[1]), 0.0, float(yaw)), cam
+    return None
 
 
 def randomise_structure(scene: Any, rng: np.random.Generator) -> None:
@@ -205,8 +248,10 @@ def render_shard(spec: ShardSpec) -> dict[str, np.ndarray]:
         scene = scenes.make(scene_config(kind, rng), seed)
         try:
             randomise_structure(scene, rng)
+            closeup = spec.closeup if spec.split == "train" and kind != "road" else 0.0
             for _ in range(spec.views):
-                pose, cam = sample_view(kind, scene, rng, spec.image_size)
+                view = closeup_view(scene, rng, spec.image_size) if closeup and rng.random() < closeup else None
+                pose, cam = view or sample_view(kind, scene, rng, spec.image_size)
                 out = render_view(scene, pose, cam, lighting(rng))
                 category, colour, instance, seen = label_maps(scene, out["seg"])
                 rows["rgb"].append(out["rgb"])
@@ -246,11 +291,12 @@ def load_shard(path: str | Path) -> dict[str, np.ndarray]:
 
 def shard_specs(cfg: Any) -> list[ShardSpec]:
     """Every shard of a corpus section (train, then eval)."""
-    out = []
-    for split, count in (("train", cfg.train_shards), ("eval", cfg.eval_shards)):
-        for i in range(count):
-            out.append(ShardSpec(split, i, cfg.seed, tuple(cfg.kinds), cfg.scenes_per_kind, cfg.views, cfg.image_size))
-    return out
+    shape = (tuple(cfg.kinds), cfg.scenes_per_kind, cfg.views, cfg.image_size, cfg.closeup)
+    return [
+        ShardSpec(split, i, cfg.seed, *shape)
+        for split, count in (("train", cfg.train_shards), ("eval", cfg.eval_shards))
+        for i in range(count)
+    ]
 
 
 def check_held_out(specs: list[ShardSpec]) -> None:

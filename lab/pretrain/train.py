@@ -122,10 +122,13 @@ def check_corpus(cfg: PretrainConfig, root: Path) -> None:
     if not path.is_file():
         return
     there, here = json.loads(path.read_text()), corpus_spec(cfg)
+    fields = type(cfg.corpus).model_fields
     for key in here:
-        if there.get(key) != here[key]:
+        # a field added after the corpus was rendered (closeup) reads as its default, which is what rendered it
+        rendered = there.get(key, fields[key].default)
+        if rendered != here[key]:
             raise ConfigError(
-                f"corpus.{key}: {root} was rendered with {there.get(key)!r}, the config says {here[key]!r} "
+                f"corpus.{key}: {root} was rendered with {rendered!r}, the config says {here[key]!r} "
                 "(use another out, or the same corpus section)"
             )
 

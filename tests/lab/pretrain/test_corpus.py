@@ -53,3 +53,17 @@ def test_eval_scenes_are_held_out():
     check_held_out(specs)
     train = {s for sp in specs[:-1] for s in scene_seeds(sp)}
     assert not train & set(scene_seeds(specs[-1]))
+
+
+def test_closeups_frame_one_object_in_training_shards_only():
+    plain = render_shard(ShardSpec("train", 0, 5, ("studio",), 1, 8, 64))
+    close = render_shard(ShardSpec("train", 0, 5, ("studio",), 1, 8, 64, closeup=1.0))
+    held = render_shard(ShardSpec("eval", 0, 5, ("studio",), 1, 8, 64, closeup=1.0))
+    assert np.array_equal(held["rgb"], render_shard(ShardSpec("eval", 0, 5, ("studio",), 1, 8, 64))["rgb"])
+
+    def largest_object_share(shard):  # the share of a view's pixels its largest object covers
+        return np.array([np.bincount(inst.ravel())[1:].max(initial=0) / inst.size for inst in shard["instance"]])
+
+    assert np.degrees(close["hfov"]).max() <= 75.0 + 1e-3 < np.degrees(plain["hfov"]).min()
+    assert np.median(largest_object_share(close)) > 1.5 * np.median(largest_object_share(plain))
+    assert (largest_object_share(close) > 0.05).all()  # every close-up has an object in it; plain views may not

@@ -141,3 +141,16 @@ def test_cli_runs_a_stage_and_reports_bad_configs(tmp_path, capsys):
     missing.write_text(yaml.safe_dump({**TINY, "out": str(tmp_path / "empty")}))
     assert cli.main([str(missing), "--stage", "siglip", "--quiet"]) == 2
     assert "corpus: 1 train shard(s) missing" in capsys.readouterr().err
+
+
+def test_a_corpus_from_before_closeups_reads_as_closeup_zero(tmp_path):
+    from lab.pretrain.train import CORPUS_SPEC, check_corpus, corpus_spec
+
+    cfg = _cfg(tmp_path)
+    old = corpus_spec(cfg)
+    del old["closeup"]  # written before the field existed: rendered without close-ups
+    (tmp_path / CORPUS_SPEC).write_text(json.dumps(old))
+    check_corpus(cfg, tmp_path)
+    closer = cfg.model_copy(update={"corpus": cfg.corpus.model_copy(update={"closeup": 0.3})})
+    with pytest.raises(ConfigError, match=r"corpus\.closeup: .* rendered with 0\.0, the config says 0\.3"):
+        check_corpus(closer, tmp_path)
