@@ -67,6 +67,11 @@ def test_defaults_are_the_tiny_towers_and_the_shipped_file():
     assert cfg.siglip.init_logit_bias == -10.0 and cfg.siglip.init_logit_scale == pytest.approx(2.302585)
     shipped = load_pretrain_config("experiments/pretrain/lab_towers.yaml")
     assert shipped.model_dump() == cfg.model_dump()
+    # the close-up ablation is the shipped recipe with corpus.closeup alone changed
+    closeup = load_pretrain_config("experiments/pretrain/lab_towers_closeup.yaml")
+    assert closeup.corpus.closeup == 0.3
+    same = closeup.model_copy(update={"name": cfg.name, "out": cfg.out, "corpus": shipped.corpus})
+    assert same.model_dump() == cfg.model_dump()
     with pytest.raises(ConfigError, match=r"dinov2\.objectives"):
         load_pretrain_config("experiments/pretrain/lab_towers.yaml", ["dinov2.objectives=[mae]"])
     with pytest.raises(ConfigError, match=r"siglip\.lr_typo: unknown key"):
