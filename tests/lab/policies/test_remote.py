@@ -14,7 +14,7 @@ from lab.policies.base import PolicyError, PolicyUnreachableError
 from lab.policies.config import RemotePolicyConfig
 from lab.policies.remote import RemotePolicy
 from lab.runner.episode import run_episode
-from lab.serve.server import bind
+from lab.serve.server import ServeError, bind
 from lab.types import Family, Outcome
 from tests.lab.serve.helpers import (
     INSTRUCTION,
@@ -222,10 +222,19 @@ def test_episode_survives_a_server_restart():
         if restart_now.wait(60):
             srv.stop()
             time.sleep(0.2)
-            servers.append(start_server(port=srv.port)[0])
+            deadline = time.monotonic() + 20.0
+            while True:  # on a loaded machine the old server can hold the port a little past stop()
+                try:
+                    servers.append(start_server(port=srv.port)[0])
+                    return
+                except ServeError:
+                    if time.monotonic() > deadline:
+                        raise
+                    time.sleep(0.2)
 
     threading.Thread(target=restart, daemon=True).start()
-    cfg = {"type": "remote", "url": srv.url, "token_env": TOKEN_ENV, "retries": 8, "backoff_s": 0.05}
+    # 10 retries from 0.05 s, doubling: the client waits up to ~51 s in all, past any restart above
+    cfg = {"type": "remote", "url": srv.url, "token_env": TOKEN_ENV, "retries": 10, "backoff_s": 0.05}
     try:
         rec = run_episode(validate({**EPISODE, "policy": cfg}), 0)
     finally:
