@@ -1,6 +1,7 @@
 # Ablation of the corpus's views (docs/navfom.md, "Vision towers"): lab_towers.yaml with 30 % of the training views
-# of apartments, studios and the district framed on one object at a narrow FoV (corpus.closeup: a higher-resolution
-# look at the same meshes, where the rigs' 75-120 deg leave a chair a few patches). Held-out shards are unchanged.
+# of apartments and studios framed on one object at a narrow FoV (corpus.closeup: a higher-resolution look at the
+# same meshes, where the rigs' 75-120 deg leave a chair a few patches; the district's landmarks get about 8 %, as few
+# free points lie within 3 m of one). Held-out shards are unchanged.
 #   navlab pretrain experiments/pretrain/lab_towers_closeup.yaml --stage corpus
 #   navlab pretrain experiments/pretrain/lab_towers_closeup.yaml --stage dinov2
 #   navlab bench probe --towers DIR     (DIR: this run's towers/dinov2 beside the shipped siglip and siglip_text)
@@ -16,7 +17,7 @@ corpus:
   train_shards: 16          # ~0.03 s a view on an idle core: ~5 min with 2 workers; 1.8 GB in memory (dinov2)
   eval_shards: 1            # held-out scene seeds
   workers: 2
-  closeup: 0.3              # of the training views of apartments, studios and the district
+  closeup: 0.3              # of the training views of every kind but the road (module lab.pretrain.corpus)
 siglip:
   steps: 6000              # ~0.14 s a step on 2 idle cores: ~14 min
   batch_size: 64

@@ -147,7 +147,7 @@ def closeup_view(scene: Any, rng: np.random.Generator, size: int, tries: int = 3
             continue
         height = float(rng.uniform(0.25, 1.8))
         centre = np.array(o.position[:2], dtype=float)
-        centre_z = float(o.position[2]) if len(o.position) > 2 else float(o.half_extents[2])
+        centre_z = float(o.position[2])  # the bounding box's centre: objects stand on the ground
         eye = [float(xy[0]), float(xy[1]), height]
         hit = p.rayTest(eye, [float(centre[0]), float(centre[1]), centre_z], physicsClientId=scene.client)[0][0]
         if hit != o.body_id:
