@@ -129,7 +129,8 @@ def start_episode(
 
 
 def _make_policy(cfg, robot, seed, scene, task, wrap_policy) -> Any:
-    """The policy the loop calls: the configured one inside its wrappers (recorders, the collision probe)."""
+    """The policy the loop calls: the configured one inside its wrappers (recorders, altitude hold, the collision
+    probe)."""
     policy = policies.make(cfg.policy, robot.family, seed)
     if cfg.execution.transport == "ros":  # observations and plans travel as ROS 2 messages (lab.ros.bridge)
         from lab.ros.bridge import RosBridgePolicy
@@ -137,6 +138,11 @@ def _make_policy(cfg, robot, seed, scene, task, wrap_policy) -> Any:
         policy = RosBridgePolicy(policy, robot.family)
     if wrap_policy is not None:
         policy = wrap_policy(policy, scene=scene, task=task, robot=robot)
+    altitude = getattr(task, "hold_altitude", None)
+    if altitude is not None:  # the protocol's UAV flown at its set altitude (lab.policies.altitude_hold)
+        from lab.policies.altitude_hold import AltitudeHold
+
+        policy = AltitudeHold(policy, altitude)
     if cfg.metrics.predicted_collision:  # checks every plan against the depth point cloud it was made from
         from lab.metrics.predicted_collision import PredictedCollisionProbe
 

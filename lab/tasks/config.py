@@ -205,6 +205,11 @@ class ProtocolTaskConfig(Section):
     altitude: bounded(0.3, 2.2) = Field(
         1.2, description="flying bodies: the altitude they start and fly at [m]; goals are measured in (x, y)"
     )
+    hold_altitude: bool = Field(
+        False,
+        description="flying bodies: every plan is flown at `altitude` (its heights replaced, as in a drone's "
+        "altitude-hold mode; lab.policies.altitude_hold); the policy's x, y and yaw are flown as planned",
+    )
 
     @model_validator(mode="after")
     def _band(self) -> ProtocolTaskConfig:

@@ -38,8 +38,11 @@ def protocol_task(cfg: ProtocolTaskConfig, scene, body: BodySpec, rng: np.random
         body = dataclasses.replace(body, family=Family.INDOOR)
     kinds = {"vln": ProtocolVLNTask, "search": ProtocolSearchTask, "tracking": ProtocolTrackingTask}
     task = kinds[case.kind](cfg, scene, body, case)
+    if cfg.hold_altitude and not flying:
+        raise TaskSetupError("task.hold_altitude: only a flying body holds an altitude")
     if flying:
         task.start = Pose(task.start.x, task.start.y, cfg.altitude, task.start.yaw)
+    task.hold_altitude = cfg.altitude if cfg.hold_altitude else None  # read by the episode runner
     return task
 
 

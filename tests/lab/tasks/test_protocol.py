@@ -109,3 +109,31 @@ def test_the_expert_completes_a_case_of_each_kind(kind):
     assert rec.metrics["collided"] == 0.0
     again = run_episode(cfg, 0)  # a case is a fixed episode
     assert again.outcome == rec.outcome and again.metrics["path_length"] == rec.metrics["path_length"]
+
+
+def test_only_a_flying_body_holds_an_altitude():
+    from lab.types import Family
+
+    scene = scenes.make(ProtocolSceneConfig(cases="vln"), 0, 2)
+    try:
+        cfg = ProtocolTaskConfig(altitude=1.4, hold_altitude=True)
+        task = tasks.make(cfg, scene, BodySpec(0.25, Family.UAV, DEFAULT_RIG), np.random.default_rng(0))
+        assert task.hold_altitude == pytest.approx(1.4)
+        assert (
+            tasks.make(
+                ProtocolTaskConfig(), scene, BodySpec(0.25, Family.UAV, DEFAULT_RIG), np.random.default_rng(0)
+            ).hold_altitude
+            is None
+        )
+        with pytest.raises(TaskSetupError, match="only a flying body holds an altitude"):
+            tasks.make(cfg, scene, BodySpec(QUADRUPED_RADIUS, rig=DEFAULT_RIG), np.random.default_rng(0))
+    finally:
+        scene.close()
+
+
+@pytest.mark.episodes
+def test_the_uav_expert_flies_a_case_at_the_held_altitude():
+    cfg = load_experiment("experiments/protocol/vln_uav.yaml", ["task.hold_altitude=true"])
+    rec = run_episode(cfg, 0)
+    assert rec.outcome == Outcome.SUCCESS, rec.reason
+    assert rec.metrics["altitude_hold_max_dz"] < 0.1  # the expert already flies level: the hold barely moves it
