@@ -214,6 +214,13 @@ class ExperimentConfig(Section):
         return self
 
     @model_validator(mode="after")
+    def _hold_altitude(self) -> ExperimentConfig:
+        if getattr(self.task, "hold_altitude", False) and self.robot.type != "uav":
+            kind = self.robot.type
+            raise ValueError(f"task.hold_altitude: only a flying body holds an altitude, robot.type is {kind}")
+        return self
+
+    @model_validator(mode="after")
     def _stop_margin(self) -> ExperimentConfig:
         margin = getattr(self.policy, "stop_margin", None)
         radius = getattr(self.task, "success_radius", None)

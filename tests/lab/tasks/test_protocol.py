@@ -131,6 +131,11 @@ def test_only_a_flying_body_holds_an_altitude():
         scene.close()
 
 
+def test_a_ground_body_with_hold_altitude_is_a_config_error():
+    with pytest.raises(ConfigError, match=r"task.hold_altitude: only a flying body .* robot.type is wheeled"):
+        load_experiment("experiments/protocol/vln_wheeled.yaml", ["task.hold_altitude=true"])
+
+
 @pytest.mark.episodes
 def test_the_uav_expert_flies_a_case_at_the_held_altitude():
     cfg = load_experiment("experiments/protocol/vln_uav.yaml", ["task.hold_altitude=true"])
