@@ -8,6 +8,7 @@ independent (their seeds derive from the source seed and index), so they run in 
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -216,7 +217,7 @@ def collect(cfg: CollectConfig, base_dir: str | Path = ".", quiet: bool = False)
     if writer.finished:
         console.print(f"[dim]resuming: {len(writer.finished)} episode(s) already in {cfg.out}[/dim]")
     n_steps = n_qa = 0
-    by_source: dict[str, dict[str, int]] = {}
+    by_source: dict[str, Counter[str]] = {}
     try:
         with progress_bar(console, quiet) as progress:
             bar = progress.add_task(f"collect {cfg.name}", total=len(jobs), last="")
@@ -224,18 +225,14 @@ def collect(cfg: CollectConfig, base_dir: str | Path = ".", quiet: bool = False)
                 writer.add(data)
                 n_steps += len(data.steps)
                 n_qa += len(data.qa)
-                counts = by_source.setdefault(data.episode["source"], {})
-                counts[data.episode["outcome"]] = counts.get(data.episode["outcome"], 0) + 1
+                by_source.setdefault(data.episode["source"], Counter())[data.episode["outcome"]] += 1
                 progress.update(bar, advance=1, last=f"{data.episode['episode']}: {len(data.steps)} steps")
     finally:
         writer.flush()  # a clean stop (or Ctrl-C) commits the partial shard
     summary = {"episodes": len(writer.finished), "new_episodes": len(jobs), "new_steps": n_steps, "new_qa": n_qa}
-    outcomes: dict[str, int] = {}
-    for counts in by_source.values():
-        for outcome, n in counts.items():
-            outcomes[outcome] = outcomes.get(outcome, 0) + n
+    outcomes = dict(sum(by_source.values(), Counter()))
     summary["outcomes"] = outcomes
-    summary["source_outcomes"] = by_source
+    summary["source_outcomes"] = {source: dict(counts) for source, counts in by_source.items()}
     console.print(
         f"{cfg.out}: {summary['episodes']} episodes ({len(jobs)} new: {n_steps} steps, {n_qa} QA pairs; "
         f"outcomes {outcomes})"
