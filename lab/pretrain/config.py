@@ -17,7 +17,7 @@ from pydantic import Field, field_validator, model_validator
 from lab.config.strict import Strict
 
 Kind = Literal["apartment", "studio", "district", "road"]
-Objective = Literal["dense", "pooled", "dino"]
+Objective = Literal["dense", "pooled", "instance", "dino"]
 Unit = Annotated[float, Field(ge=0, le=1)]
 Positive = Annotated[float, Field(gt=0, le=100)]
 
@@ -182,17 +182,24 @@ class Dinov2Section(_Optim):
     - ``pooled``: linear heads on the patch tokens average-pooled over each grid of ``pooled_grids`` (what the
       policy reads): which categories are in each cell, and the category and colour of most of its object
       patches.
+    - ``instance``: linear heads on each object's mask-pooled patch tokens (the mean over its patches, weighted
+      by its pixels in each) predict its category and colour.
     - ``dino``: DINO self-distillation of the CLS token: student and EMA teacher see two augmented views; the
       teacher's output is centred (EMA centre) and sharpened (``teacher_temp``), the student's is cross-entropy
       to the other view's teacher output through a small projection head onto ``prototypes``.
 
     Attributes:
-        objectives: which of ``dense`` / ``pooled`` / ``dino``.
-        category_weight / colour_weight / depth_weight / pooled_weight / dino_weight: loss weights.
+        objectives: which of ``dense`` / ``pooled`` / ``instance`` / ``dino``.
+        category_weight / colour_weight / depth_weight / pooled_weight / instance_weight / dino_weight: loss
+            weights.
         pooled_grids: grid sides of the ``pooled`` heads (1: the whole view; 2: NavFoM's coarse grid).
         object_weight: weight of a patch whose category / colour target is an object rather than structure in
             those cross-entropies (structure is ~95 % of the patches: with 1 the category head learns
             "structure everywhere" first).
+        category_balance: power ``p`` of the per-category weights of the dense and pooled category losses,
+            ``(pixels of the category / mean) ** -p`` from the training maps (0: none; 0.5: inverse square root;
+            1: inverse frequency). Sofas hold over a third of the object pixels, and without it the tiny tower
+            names most furniture "sofa", on its own training views too.
         prototypes / head_hidden / head_bottleneck: the DINO head (MLP -> L2-normalised bottleneck ->
             weight-normalised prototypes).
         student_temp / teacher_temp: softmax temperatures. center_momentum: EMA of the teacher centre.
@@ -214,9 +221,11 @@ class Dinov2Section(_Optim):
     colour_weight: float = Field(1.0, ge=0, le=1e3)
     depth_weight: float = Field(1.0, ge=0, le=1e3)
     pooled_weight: float = Field(1.0, ge=0, le=1e3)
+    instance_weight: float = Field(1.0, ge=0, le=1e3)
     pooled_grids: list[Annotated[int, Field(ge=1, le=64)]] = Field(default_factory=lambda: [1, 2], min_length=1)
     dino_weight: float = Field(1.0, ge=0, le=1e3)
     object_weight: float = Field(5.0, gt=0, le=1e3)
+    category_balance: float = Field(0.0, ge=0, le=2.0)
     prototypes: int = Field(256, ge=2, le=65536)
     head_hidden: int = Field(256, ge=1, le=8192)
     head_bottleneck: int = Field(64, ge=1, le=8192)

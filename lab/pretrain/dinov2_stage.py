@@ -1,5 +1,6 @@
 """The DINOv2 stage of tower pretraining: the DINOv2-shaped tower with its configured objectives (dense heads on
-the simulator's labels, pooled heads on grid-pooled tokens, DINO self-distillation against an EMA teacher); the
+the simulator's labels, pooled heads on grid-pooled tokens, instance heads on each object's mask-pooled tokens, DINO
+self-distillation against an EMA teacher); the
 loop, checkpoints and export are ``lab.pretrain.train``'s."""
 
 from __future__ import annotations
@@ -15,16 +16,20 @@ from torch import nn
 
 from lab.pretrain.augment import crop_flip, draw, jitter, normalise, to_float
 from lab.pretrain.config import PretrainConfig
-from lab.pretrain.labels import CATEGORIES
+from lab.pretrain.labels import CATEGORIES, MIN_PIXELS
 from lab.pretrain.objectives import (
     DenseHeads,
     DinoHead,
+    InstanceHeads,
     PooledHeads,
+    category_balance,
     cell_fractions,
     dense_losses,
     dino_loss,
     entropies,
     grid_pool_tokens,
+    instance_losses,
+    instance_tokens,
     patch_targets,
     pooled_losses,
 )
@@ -54,6 +59,7 @@ class DinoStudent(nn.Module):
         dim = self.tower.config.hidden_size
         self.dense = DenseHeads(dim) if "dense" in sec.objectives else None
         self.pooled = PooledHeads(dim) if "pooled" in sec.objectives else None
+        self.instance = InstanceHeads(dim) if "instance" in sec.objectives else None
         self.head = (
             DinoHead(dim, sec.head_hidden, sec.head_bottleneck, sec.prototypes) if "dino" in sec.objectives else None
         )
@@ -64,6 +70,7 @@ class DinoState(nn.Module):
 
     def __init__(self, cfg: PretrainConfig) -> None:
         super().__init__()
+        self.sec = cfg.dinov2
         self.student = DinoStudent(cfg)
         self.teacher: nn.Module | None = None
         if self.student.head is not None:
@@ -77,11 +84,14 @@ class DinoState(nn.Module):
 
 def _augmented_views(rng, train: dict, idx, views: int, dense: bool, sec: Any, patch: int) -> tuple[list, list]:
     """``views`` augmentations of the batch ``idx`` (crop, flip, colour jitter) and, with ``dense``, each view's
-    patch targets cropped and flipped the same way (nearest-neighbour maps: category, colour, depth)."""
+    patch targets cropped and flipped the same way (nearest-neighbour maps: category, colour, depth; with an
+    ``instance`` map in ``train``, the cropped pixel maps too, as ``pixel_category`` / ``_colour`` / ``_instance``)."""
     base = to_float(train["rgb"][idx])
     maps = None
+    with_instance = dense and "instance" in train
     if dense:
-        maps = torch.from_numpy(np.stack([train["category"][idx], train["colour"][idx]], 1)).float()
+        names = ("category", "colour", "instance") if with_instance else ("category", "colour")
+        maps = torch.from_numpy(np.stack([train[k][idx] for k in names], 1)).float()
         maps = torch.cat([maps, torch.from_numpy(train["depth"][idx][:, None].astype(np.float32))], 1)
     xs, targets = [], []
     for _ in range(views):
@@ -89,27 +99,56 @@ def _augmented_views(rng, train: dict, idx, views: int, dense: bool, sec: Any, p
         xs.append(jitter(crop_flip(base, d), d))
         if maps is not None:
             m = crop_flip(maps, d, mode="nearest")
-            targets.append(patch_targets(m[:, 0].round().long(), m[:, 1].round().long(), m[:, 2], patch))
+            cat, col = m[:, 0].round().long(), m[:, 1].round().long()
+            t = patch_targets(cat, col, m[:, -1], patch)
+            if with_instance:
+                t.update(pixel_category=cat, pixel_colour=col, pixel_instance=m[:, 2].round().long())
+            targets.append(t)
     return xs, targets
 
 
-def _dense_loss(student: DinoStudent, tokens, targets: list[dict], sec: Any, total, res: dict) -> torch.Tensor:
+def _dense_loss(
+    student: DinoStudent, tokens, targets: list[dict], sec: Any, total, res: dict, balance: torch.Tensor | None
+) -> torch.Tensor:
     """``total`` plus the weighted dense-head losses of both views' patch tokens; their parts go into ``res``."""
-    target = {k: torch.cat([t[k] for t in targets]) for k in targets[0]}
-    parts = dense_losses(student.dense(tokens[:, 1:]), target, sec.object_weight)
+    target = {k: torch.cat([t[k] for t in targets]) for k in ("category", "colour", "log_depth")}
+    parts = dense_losses(student.dense(tokens[:, 1:]), target, sec.object_weight, balance)
     total = total + sec.category_weight * parts["category"] + sec.colour_weight * parts["colour"]
     total = total + sec.depth_weight * parts["depth"]
     res.update({f"dense_{k}": v for k, v in parts.items()})
     return total
 
 
-def _pooled_loss(student: DinoStudent, tokens, targets: list[dict], sec: Any, total, res: dict) -> torch.Tensor:
+def _pooled_loss(
+    student: DinoStudent, tokens, targets: list[dict], sec: Any, total, res: dict, balance: torch.Tensor | None
+) -> torch.Tensor:
     """``total`` plus the weighted pooled-head losses of both views' grid-pooled patch tokens (parts into
     ``res``)."""
     target = {k: torch.cat([t[k] for t in targets]) for k in ("category", "colour")}
-    parts = pooled_losses(student.pooled, tokens[:, 1:], target, sec.pooled_grids, sec.object_weight)
+    parts = pooled_losses(student.pooled, tokens[:, 1:], target, sec.pooled_grids, sec.object_weight, balance)
     res.update({f"pooled_{k}": v for k, v in parts.items()})
     return total + sec.pooled_weight * sum(parts.values())
+
+
+def _instance_loss(student: DinoStudent, tokens, targets: list[dict], sec: Any, total, res: dict, patch: int):
+    """``total`` plus the weighted instance-head losses of both views' objects (parts into ``res``)."""
+    maps = {k: torch.cat([t[f"pixel_{k}"] for t in targets]) for k in ("instance", "category", "colour")}
+    objects = instance_tokens(tokens[:, 1:], maps["instance"], maps["category"], maps["colour"], patch, MIN_PIXELS)
+    parts = instance_losses(student.instance, *objects)
+    res.update({f"instance_{k}": v for k, v in parts.items()})
+    return total + sec.instance_weight * sum(parts.values())
+
+
+def _instance_scores(student: DinoStudent, tokens, held: dict, patch: int, who: str) -> dict[str, float]:
+    """Held-out accuracy of the instance heads (category, colour) on the objects of the held-out views."""
+    maps = {k: torch.from_numpy(held[k]).long() for k in ("instance", "category", "colour")}
+    pooled, cat, col = instance_tokens(tokens[:, 1:], maps["instance"], maps["category"], maps["colour"], patch)
+    res = {f"{who}_instance_category_acc": float((student.instance.category(pooled).argmax(-1) == cat).float().mean())}
+    has = col >= 0
+    res[f"{who}_instance_colour_acc"] = float(
+        (student.instance.colour(pooled[has]).argmax(-1) == col[has]).float().mean()
+    )
+    return res
 
 
 def _pooled_scores(student: DinoStudent, tokens, held_t: dict, who: str) -> dict[str, float]:
@@ -153,6 +192,31 @@ def _dense_scores(student: DinoStudent, tokens, held_t: dict, objects, sec: Any,
     return res
 
 
+def _category_weights(train: dict, sec: Any) -> torch.Tensor | None:
+    """The category losses' class weights (:func:`category_balance`) from the training maps' pixel counts."""
+    if sec.category_balance == 0:
+        return None
+    counts = np.bincount(train["category"].ravel(), minlength=len(CATEGORIES) + 1)
+    return category_balance(torch.from_numpy(counts), sec.category_balance)
+
+
+def _objectives_total(
+    state: DinoState, tokens, pixels, targets: list[dict], views: int, n: int, balance, patch: int, res: dict
+) -> torch.Tensor:
+    """The weighted sum of the configured objectives' losses on one step's tokens (their parts into ``res``)."""
+    student, sec = state.student, state.sec
+    total = tokens.new_zeros(())
+    if student.dense is not None:
+        total = _dense_loss(student, tokens, targets, sec, total, res, balance)
+    if student.pooled is not None:
+        total = _pooled_loss(student, tokens, targets, sec, total, res, balance)
+    if student.instance is not None:
+        total = _instance_loss(student, tokens, targets, sec, total, res, patch)
+    if student.head is not None:
+        total = _dino_loss(state, tokens, pixels, views, n, sec, total, res)
+    return total
+
+
 def dinov2_stage(cfg: PretrainConfig, out: Path) -> Stage:
     """The DINOv2 stage (module docstring)."""
     sec = cfg.dinov2
@@ -160,14 +224,15 @@ def dinov2_stage(cfg: PretrainConfig, out: Path) -> Stage:
     state = DinoState(cfg)
     student, teacher = state.student, state.teacher
     dense, dino = "dense" in sec.objectives, "dino" in sec.objectives
-    pooled = "pooled" in sec.objectives
-    maps = dense or pooled  # both read the simulator's label maps, cropped with the views
+    pooled, instance = "pooled" in sec.objectives, "instance" in sec.objectives
+    maps = dense or pooled or instance  # they read the simulator's label maps, cropped with the views
     patch = int(student.tower.config.patch_size)
     keys = ("rgb", "category", "colour", "depth") if maps else ("rgb",)
-    train = load_split(cfg, out, "train", keys)
-    held = load_split(cfg, out, "eval", ("rgb", "category", "colour", "depth"), limit=cfg.eval_views)
+    train = load_split(cfg, out, "train", keys + (("instance",) if instance else ()))
+    held = load_split(cfg, out, "eval", ("rgb", "category", "colour", "depth", "instance"), limit=cfg.eval_views)
     rgb = train["rgb"]
     views = 2 if dino else 1
+    balance = _category_weights(train, sec) if maps else None
 
     def loss(step: int) -> dict[str, torch.Tensor | float]:
         rng = batch_rng(cfg.seed, "dinov2", step)
@@ -176,13 +241,7 @@ def dinov2_stage(cfg: PretrainConfig, out: Path) -> Stage:
         pixels = normalise(torch.cat(xs), IMAGENET_MEAN, IMAGENET_STD)
         tokens = student.tower(pixel_values=pixels).last_hidden_state
         res: dict[str, torch.Tensor | float] = {}
-        total = tokens.new_zeros(())
-        if dense:
-            total = _dense_loss(student, tokens, targets, sec, total, res)
-        if pooled:
-            total = _pooled_loss(student, tokens, targets, sec, total, res)
-        if dino:
-            total = _dino_loss(state, tokens, pixels, views, len(idx), sec, total, res)
+        total = _objectives_total(state, tokens, pixels, targets, views, len(idx), balance, patch, res)
         res["loss"] = total
         return res
 
@@ -216,6 +275,8 @@ def dinov2_stage(cfg: PretrainConfig, out: Path) -> Stage:
                 res.update(_dense_scores(student, tokens, held_t, objects, sec, who))
             if pooled:
                 res.update(_pooled_scores(student, tokens, held_t, who))
+            if instance:
+                res.update(_instance_scores(student, tokens, held, patch, who))
             if who == "teacher":
                 out_t = teacher["head"](tokens[:, 0])
                 per, marginal = entropies(out_t, state.center, sec.teacher_temp)

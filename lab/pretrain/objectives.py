@@ -13,6 +13,10 @@ cross-entropy between the student's softmax (``student_temp``) and the centred, 
 (``teacher_temp``) of the other view, through an MLP -> L2-normalised bottleneck -> weight-normalised prototype
 head.
 
+Instance: each object's patch tokens averaged over its mask (each patch weighted by its pixels of the object)
+predict its category and colour (cross-entropy). The dense heads ask every patch of a uniformly coloured box what
+the box is, which the patch alone cannot tell; the instance heads ask the object's patches together.
+
 Pooled: what the policy reads is the patch tokens *average-pooled* over a coarse grid (2 x 2 for history frames),
 and there an object of a few patches is diluted by the structure around it. Linear heads on the grid-pooled patch
 tokens (each grid of ``pooled_grids``, 1 = the whole view) predict which categories are in each cell (binary
@@ -124,19 +128,40 @@ class DenseHeads(nn.Module):
         }
 
 
+def category_balance(pixel_counts: torch.Tensor, power: float) -> torch.Tensor | None:
+    """Per-category weights ``(len(CATEGORIES),)`` from the training maps' pixel counts per category (index 0 =
+    structure, dropped): ``(count / mean count) ** -power`` over the categories seen, scaled to a count-weighted mean
+    of 1 so ``object_weight`` keeps its meaning; unseen categories get 1. None for ``power == 0`` (no balancing)."""
+    if power == 0:
+        return None
+    counts = pixel_counts[1:].double()
+    seen = counts > 0
+    w = torch.ones_like(counts)
+    w[seen] = (counts[seen] / counts[seen].mean()).pow(-power)
+    w[seen] *= counts[seen].sum() / (w[seen] * counts[seen]).sum()
+    return w.float()
+
+
 def dense_losses(
-    pred: dict[str, torch.Tensor], target: dict[str, torch.Tensor], object_weight: float = 1.0
+    pred: dict[str, torch.Tensor],
+    target: dict[str, torch.Tensor],
+    object_weight: float = 1.0,
+    category_weights: torch.Tensor | None = None,
 ) -> dict[str, torch.Tensor]:
     """Mean per-patch losses: ``category`` / ``colour`` cross-entropy, ``depth`` L1 on log-depth.
 
     Structure covers ~95 % of the patches of the lab's renders, so the cross-entropies weight a patch whose target
-    is an object (class > 0) by ``object_weight`` (a weighted mean; 1: plain cross-entropy).
+    is an object (class > 0) by ``object_weight`` (a weighted mean; 1: plain cross-entropy). ``category_weights``
+    (:func:`category_balance`) further weight each object category's patches in the category loss: one category
+    (sofa) holds over a third of the object patches, and without it the head names most furniture "sofa".
     """
     out = {}
     for key in ("category", "colour"):
         t = target[key].flatten()
         ce = fn.cross_entropy(pred[key].flatten(0, 1), t, reduction="none")
         w = torch.where(t > 0, object_weight, 1.0)
+        if key == "category" and category_weights is not None:
+            w = w * torch.cat([w.new_ones(1), category_weights.to(w)])[t]
         out[key] = (ce * w).sum() / w.sum()
     out["depth"] = fn.l1_loss(pred["log_depth"], target["log_depth"])
     return out
@@ -175,9 +200,11 @@ def pooled_losses(
     target: dict[str, torch.Tensor],
     grids: Sequence[int],
     object_weight: float = 1.0,
+    category_weights: torch.Tensor | None = None,
 ) -> dict[str, torch.Tensor]:
     """Mean over ``grids`` of the pooled heads' losses (module docstring) on ``(B, N, D)`` patch tokens against
-    :func:`patch_targets`' per-patch ``category`` / ``colour``: keys ``present``, ``category``, ``colour``."""
+    :func:`patch_targets`' per-patch ``category`` / ``colour``: keys ``present``, ``category``, ``colour``
+    (``category_weights``: class weights of the main-category cross-entropy, :func:`category_balance`)."""
     side = math.isqrt(patches.shape[1])
     sums: dict[str, torch.Tensor] = {}
     for grid in grids:
@@ -191,10 +218,77 @@ def pooled_losses(
         for key, head, frac in (("category", heads.category, cat), ("colour", heads.colour, col)):
             rows = has & (frac.sum(-1) > 0)
             logits = head(tokens)[rows]
-            parts[key] = fn.cross_entropy(logits, frac[rows].argmax(-1)) if len(logits) else logits.sum() * 0.0
+            cw = category_weights.to(logits) if key == "category" and category_weights is not None else None
+            parts[key] = (
+                fn.cross_entropy(logits, frac[rows].argmax(-1), weight=cw) if len(logits) else logits.sum() * 0.0
+            )
         for key, value in parts.items():
             sums[key] = sums.get(key, 0.0) + value / len(grids)
     return sums
+
+
+# --- instance heads -----------------------------------------------------------------------------------------------
+
+
+class InstanceHeads(nn.Module):
+    """Linear heads on each object's mask-pooled patch tokens: its category and its colour."""
+
+    def __init__(self, dim: int) -> None:
+        super().__init__()
+        self.category = nn.Linear(dim, len(CATEGORIES))
+        self.colour = nn.Linear(dim, len(COLOURS))
+
+
+def instance_tokens(
+    patches: torch.Tensor,
+    instance: torch.Tensor,
+    category: torch.Tensor,
+    colour: torch.Tensor,
+    patch: int,
+    min_pixels: int = 24,
+) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Each object's mean patch token, weighted by how many of the patch's pixels it covers, and its labels.
+
+    Args:
+        patches: ``(B, N, D)`` patch tokens of ``(B, H, W)`` maps (``N = (H / patch) * (W / patch)``).
+        instance / category / colour: ``(B, H, W)`` integer maps (instance 0 = structure; colour 0 = none).
+        min_pixels: objects covering fewer pixels are left out (``lab.pretrain.labels.MIN_PIXELS``).
+
+    Returns:
+        ``tokens (K, D)``, ``category (K,)`` (index into ``CATEGORIES``), ``colour (K,)`` (index into ``COLOURS``,
+        -1 for none) of the K objects kept, in view order then instance order.
+    """
+    b, h, w = instance.shape
+    gw = w // patch
+    n = patches.shape[1]
+    cell = ((torch.arange(h) // patch)[:, None] * gw + (torch.arange(w) // patch)[None, :]).view(1, -1)
+    inst = instance.long().view(b, -1)
+    m = int(inst.max()) + 1 if inst.numel() else 1
+    view = torch.arange(b)[:, None]
+    counts = torch.bincount(((view * n + cell) * m + inst).view(-1), minlength=b * n * m).view(b, n, m)[..., 1:]
+    pixels = counts.sum(1)  # (B, M - 1)
+    keep = pixels >= min_pixels
+    pooled = torch.einsum("bnm,bnd->bmd", counts.to(patches.dtype), patches) / pixels.clamp(min=1)[..., None]
+
+    def label(maps: torch.Tensor, classes: int) -> torch.Tensor:
+        idx = (view * m + inst) * classes + maps.long().view(b, -1)
+        votes = torch.bincount(idx.view(-1), minlength=b * m * classes).view(b, m, classes)[:, 1:]
+        return votes[..., 1:].argmax(-1), votes[..., 1:].sum(-1) * 2 > votes.sum(-1)  # class, mostly labelled
+
+    cat, has_cat = label(category, len(CATEGORIES) + 1)
+    col, has_col = label(colour, len(COLOURS) + 1)
+    keep = keep & has_cat  # an object of an unknown category (structure) is not a target
+    return pooled[keep], cat[keep], torch.where(has_col, col, -1)[keep]
+
+
+def instance_losses(heads: InstanceHeads, tokens: torch.Tensor, category: torch.Tensor, colour: torch.Tensor):
+    """Cross-entropies of the instance heads on :func:`instance_tokens`' output: keys ``category``, ``colour``
+    (objects without a colour left out of that one); zero (with gradient) when there is no object."""
+    zero = tokens.sum() * 0.0
+    out = {"category": fn.cross_entropy(heads.category(tokens), category) if len(tokens) else zero}
+    has = colour >= 0
+    out["colour"] = fn.cross_entropy(heads.colour(tokens[has]), colour[has]) if bool(has.any()) else zero
+    return out
 
 
 # --- DINO ---------------------------------------------------------------------------------------------------------

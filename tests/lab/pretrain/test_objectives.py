@@ -16,9 +16,12 @@ from lab.pretrain.labels import CATEGORIES, COLOURS
 from lab.pretrain.objectives import (
     PooledHeads,
     caption_targets,
+    category_balance,
     cell_fractions,
+    dense_losses,
     dino_loss,
     grid_pool_tokens,
+    instance_tokens,
     majority,
     patch_targets,
     pooled_losses,
@@ -147,6 +150,55 @@ def test_pooled_losses_reward_heads_that_name_the_cells_objects():
     empty = pooled_losses(heads, patches[1:], only_structure, grids=[2])
     assert float(empty["category"]) == 0.0 and float(empty["colour"]) == 0.0
     assert float(empty["present"]) < 1e-6
+
+
+def test_category_balance_weights_rare_categories_up_with_a_count_weighted_mean_of_one():
+    k = len(CATEGORIES)
+    counts = torch.zeros(k + 1)
+    counts[0] = 1e6  # structure: left out
+    counts[1], counts[2] = 300.0, 100.0  # two categories seen; the rest unseen
+    assert category_balance(counts, 0.0) is None
+    w = category_balance(counts, 1.0)
+    assert w.shape == (k,)
+    # inverse frequency: 3x the weight for the 3x rarer category; count-weighted mean over the seen ones 1
+    assert float(w[1] / w[0]) == pytest.approx(3.0)
+    assert float((w[:2] * counts[1:3]).sum() / counts[1:3].sum()) == pytest.approx(1.0)
+    assert torch.all(w[2:] == 1.0)
+    half = category_balance(counts, 0.5)
+    assert float(half[1] / half[0]) == pytest.approx(math.sqrt(3.0))
+
+
+def test_dense_losses_weight_each_category_by_its_balance():
+    # three patches: structure, category 1 (index 0 of CATEGORIES), category 2; all predicted wrong the same way
+    target = {"category": torch.tensor([[0, 1, 2]]), "colour": torch.zeros(1, 3, dtype=torch.long)}
+    target["log_depth"] = torch.zeros(1, 3)
+    logits = torch.zeros(1, 3, len(CATEGORIES) + 1)
+    logits[0, 1, 2] = logits[0, 2, 1] = 4.0  # the two object patches swapped
+    pred = {"category": logits, "colour": torch.zeros(1, 3, len(COLOURS) + 1), "log_depth": torch.zeros(1, 3)}
+    ce = fn.cross_entropy(logits[0], target["category"][0], reduction="none")
+    weights = torch.ones(len(CATEGORIES))
+    weights[1] = 3.0
+    plain = dense_losses(pred, target, object_weight=2.0)["category"]
+    assert float(plain) == pytest.approx(float((ce[0] + 2 * ce[1] + 2 * ce[2]) / 5))
+    balanced = dense_losses(pred, target, object_weight=2.0, category_weights=weights)["category"]
+    assert float(balanced) == pytest.approx(float((ce[0] + 2 * ce[1] + 6 * ce[2]) / 9))
+
+
+def test_instance_tokens_pool_each_object_over_its_pixels():
+    # a 4 x 4 image of 2 x 2 patches (4 patches): object 1 fills patch 0 and half of patch 1, object 2 one pixel
+    inst = torch.zeros(1, 4, 4, dtype=torch.long)
+    inst[0, :2, :2] = 1
+    inst[0, :2, 2] = 1
+    inst[0, 3, 3] = 2
+    category = torch.where(inst == 1, 3, torch.where(inst == 2, 5, 0))  # CATEGORIES[2] and [4]
+    colour = torch.where(inst == 1, 2, 0)  # object 2 has no colour
+    patches = torch.arange(4, dtype=torch.float32).view(1, 4, 1) * torch.tensor([1.0, 10.0])
+    tokens, cat, col = instance_tokens(patches, inst, category, colour, patch=2, min_pixels=1)
+    # object 1: 4 pixels in patch 0, 2 in patch 1 -> (4 * 0 + 2 * 1) / 6; object 2: patch 3
+    assert tokens.flatten().tolist() == pytest.approx([1 / 3, 10 / 3, 3.0, 30.0])
+    assert cat.tolist() == [2, 4] and col.tolist() == [1, -1]
+    small = instance_tokens(patches, inst, category, colour, patch=2, min_pixels=2)
+    assert small[1].tolist() == [2]  # the one-pixel object is left out
 
 
 def test_dino_loss_by_hand():

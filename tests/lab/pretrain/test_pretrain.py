@@ -159,3 +159,17 @@ def test_a_corpus_from_before_closeups_reads_as_closeup_zero(tmp_path):
     closer = cfg.model_copy(update={"corpus": cfg.corpus.model_copy(update={"closeup": 0.3})})
     with pytest.raises(ConfigError, match=r"corpus\.closeup: .* rendered with 0\.0, the config says 0\.3"):
         check_corpus(closer, tmp_path)
+
+
+def test_instance_heads_and_category_balance_train_and_report_held_out_accuracy(tmp_path, corpus):
+    from transformers import Dinov2Model
+
+    out = _run_dir(tmp_path, corpus, "instance")
+    cfg = _cfg(out)
+    dinov2 = cfg.dinov2.model_copy(update={"objectives": ["dense", "instance"], "category_balance": 0.5})
+    summary = pretrain(cfg.model_copy(update={"dinov2": dinov2}), quiet=True, stage="dinov2")["dinov2"]
+    assert summary["exported"] == "student" and summary["train_instance_category"] > 0
+    for key in ("eval_student_instance_category_acc", "eval_student_instance_colour_acc"):
+        assert 0.0 <= summary[key] <= 1.0
+    dino = Dinov2Model.from_pretrained(str(out / "towers/dinov2"), local_files_only=True)
+    assert dino.config.hidden_size == cfg.dinov2.tower["hidden_size"]
