@@ -2,11 +2,10 @@
 
 Reads the run's last DINOv2-stage checkpoint (tower + dense heads, so the run's objectives must include ``dense``)
 and scores the dense category head on the object patches (majority label of each 8 x 8 patch) of 1000 training
-views and the held-out views, per category: the share named right and the most frequent answers. A category the
-tower names right on held-out views but not on training ones cannot happen; one it misses on both is not learned
-at all (rather than learned and not carried over to new scenes):
+views and the held-out views, per category: the share named right and the most frequent answers. A category
+missed on both is not learned at all, rather than learned and not carried over to new scenes:
 
-    .venv/bin/python scripts/tower_categories.py RUN_DIR      # e.g. runs/pretrain/lab-towers
+    .venv/bin/python scripts/tower_categories.py RUN_DIR      # the out of a `navlab pretrain ... --stage dinov2` run
 """
 
 from __future__ import annotations

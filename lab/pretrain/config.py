@@ -198,8 +198,9 @@ class Dinov2Section(_Optim):
             "structure everywhere" first).
         category_balance: power ``p`` of the per-category weights of the dense and pooled category losses,
             ``(pixels of the category / mean) ** -p`` from the training maps (0: none; 0.5: inverse square root;
-            1: inverse frequency). Sofas hold over a third of the object pixels, and without it the tiny tower
-            names most furniture "sofa", on its own training views too.
+            1: inverse frequency). Sofas hold over a third of the object pixels, and the tiny tower names most
+            furniture "sofa", on its own training views too; 0.5 moved its answers among the furniture but not off
+            "sofa" (measured, docs/navfom.md), so the default stays 0.
         prototypes / head_hidden / head_bottleneck: the DINO head (MLP -> L2-normalised bottleneck ->
             weight-normalised prototypes).
         student_temp / teacher_temp: softmax temperatures. center_momentum: EMA of the teacher centre.

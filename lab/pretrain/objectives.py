@@ -153,7 +153,7 @@ def dense_losses(
     Structure covers ~95 % of the patches of the lab's renders, so the cross-entropies weight a patch whose target
     is an object (class > 0) by ``object_weight`` (a weighted mean; 1: plain cross-entropy). ``category_weights``
     (:func:`category_balance`) further weight each object category's patches in the category loss: one category
-    (sofa) holds over a third of the object patches, and without it the head names most furniture "sofa".
+    (sofa) holds over a third of the object patches, and the tiny tower's head names most furniture "sofa".
     """
     out = {}
     for key in ("category", "colour"):
@@ -270,7 +270,7 @@ def instance_tokens(
     keep = pixels >= min_pixels
     pooled = torch.einsum("bnm,bnd->bmd", counts.to(patches.dtype), patches) / pixels.clamp(min=1)[..., None]
 
-    def label(maps: torch.Tensor, classes: int) -> torch.Tensor:
+    def label(maps: torch.Tensor, classes: int) -> tuple[torch.Tensor, torch.Tensor]:
         idx = (view * m + inst) * classes + maps.long().view(b, -1)
         votes = torch.bincount(idx.view(-1), minlength=b * m * classes).view(b, m, classes)[:, 1:]
         return votes[..., 1:].argmax(-1), votes[..., 1:].sum(-1) * 2 > votes.sum(-1)  # class, mostly labelled
@@ -281,7 +281,9 @@ def instance_tokens(
     return pooled[keep], cat[keep], torch.where(has_col, col, -1)[keep]
 
 
-def instance_losses(heads: InstanceHeads, tokens: torch.Tensor, category: torch.Tensor, colour: torch.Tensor):
+def instance_losses(
+    heads: InstanceHeads, tokens: torch.Tensor, category: torch.Tensor, colour: torch.Tensor
+) -> dict[str, torch.Tensor]:
     """Cross-entropies of the instance heads on :func:`instance_tokens`' output: keys ``category``, ``colour``
     (objects without a colour left out of that one); zero (with gradient) when there is no object."""
     zero = tokens.sum() * 0.0
