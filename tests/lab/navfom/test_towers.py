@@ -34,6 +34,21 @@ def test_shipped_towers_load_with_transformers_own_classes():
     assert resolve_tower("lab-dinov2") == str(TOWERS / "dinov2")
 
 
+def test_the_candidate_tower_loads_as_the_shipped_one_does():
+    # the 18000-step DINOv2 tower (docs/navfom.md, "What the tower calls furniture"), kept for the next closed loop
+    path = TOWERS / "candidates" / "dinov2-steps18k"
+    dino = Dinov2Model.from_pretrained(path, local_files_only=True)
+    shipped = Dinov2Model.from_pretrained(TOWERS / "dinov2", local_files_only=True)
+    assert dino.config.to_dict() | {"_name_or_path": ""} == shipped.config.to_dict() | {"_name_or_path": ""}
+    model = NavFoM.from_preset("tiny", dinov2_path=str(path), siglip_path="lab-siglip")
+    a, b = model.vision.dino.state_dict(), dino.state_dict()
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    assert not torch.equal(
+        a["embeddings.patch_embeddings.projection.weight"],
+        shipped.state_dict()["embeddings.patch_embeddings.projection.weight"],
+    )
+
+
 def test_the_shipped_lab_tower_checkpoint_carries_the_shipped_towers():
     from lab.navfom.shipped import resolve_checkpoint
 
