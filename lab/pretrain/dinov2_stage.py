@@ -16,7 +16,7 @@ from torch import nn
 
 from lab.pretrain.augment import crop_flip, draw, jitter, normalise, to_float
 from lab.pretrain.config import PretrainConfig
-from lab.pretrain.labels import CATEGORIES, MIN_PIXELS
+from lab.pretrain.labels import CATEGORIES
 from lab.pretrain.objectives import (
     DenseHeads,
     DinoHead,
@@ -133,7 +133,7 @@ def _pooled_loss(
 def _instance_loss(student: DinoStudent, tokens, targets: list[dict], sec: Any, total, res: dict, patch: int):
     """``total`` plus the weighted instance-head losses of both views' objects (parts into ``res``)."""
     maps = {k: torch.cat([t[f"pixel_{k}"] for t in targets]) for k in ("instance", "category", "colour")}
-    objects = instance_tokens(tokens[:, 1:], maps["instance"], maps["category"], maps["colour"], patch, MIN_PIXELS)
+    objects = instance_tokens(tokens[:, 1:], maps["instance"], maps["category"], maps["colour"], patch)
     parts = instance_losses(student.instance, *objects)
     res.update({f"instance_{k}": v for k, v in parts.items()})
     return total + sec.instance_weight * sum(parts.values())
@@ -228,8 +228,9 @@ def dinov2_stage(cfg: PretrainConfig, out: Path) -> Stage:
     maps = dense or pooled or instance  # they read the simulator's label maps, cropped with the views
     patch = int(student.tower.config.patch_size)
     keys = ("rgb", "category", "colour", "depth") if maps else ("rgb",)
-    train = load_split(cfg, out, "train", keys + (("instance",) if instance else ()))
-    held = load_split(cfg, out, "eval", ("rgb", "category", "colour", "depth", "instance"), limit=cfg.eval_views)
+    with_instance = ("instance",) if instance else ()
+    train = load_split(cfg, out, "train", keys + with_instance)
+    held = load_split(cfg, out, "eval", ("rgb", "category", "colour", "depth", *with_instance), limit=cfg.eval_views)
     rgb = train["rgb"]
     views = 2 if dino else 1
     balance = _category_weights(train, sec) if maps else None

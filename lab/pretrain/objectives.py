@@ -33,7 +33,7 @@ import torch
 from torch import nn
 from torch.nn import functional as fn
 
-from lab.pretrain.labels import CATEGORIES, COLOURS
+from lab.pretrain.labels import CATEGORIES, COLOURS, MIN_PIXELS
 
 MIN_DEPTH = 0.05  # [m] floor of the log-depth target
 
@@ -245,14 +245,14 @@ def instance_tokens(
     category: torch.Tensor,
     colour: torch.Tensor,
     patch: int,
-    min_pixels: int = 24,
+    min_pixels: int = MIN_PIXELS,
 ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """Each object's mean patch token, weighted by how many of the patch's pixels it covers, and its labels.
 
     Args:
         patches: ``(B, N, D)`` patch tokens of ``(B, H, W)`` maps (``N = (H / patch) * (W / patch)``).
         instance / category / colour: ``(B, H, W)`` integer maps (instance 0 = structure; colour 0 = none).
-        min_pixels: objects covering fewer pixels are left out (``lab.pretrain.labels.MIN_PIXELS``).
+        min_pixels: objects covering fewer pixels are left out (default: the labels' ``MIN_PIXELS``).
 
     Returns:
         ``tokens (K, D)``, ``category (K,)`` (index into ``CATEGORIES``), ``colour (K,)`` (index into ``COLOURS``,
